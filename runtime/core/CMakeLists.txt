@@ -1,6 +1,8 @@
 # vsl_core: frames, mass matrix, equilibrium (KINSOL), equations of motion and time integration
-# (ARKODE ERKStep), result tables. Everything else in the runtime and the CLI builds on it.
+# (ARKODE ERKStep, and a fixed-step Runge-Kutta loop), result tables. Everything else in the runtime and the CLI builds on it.
 add_library(vsl_core STATIC
+  arkode_stepper.cc
+  butcher_tables.cc
   equilibrium.cc
   frames.cc
   integrator.cc
@@ -8,6 +10,7 @@ add_library(vsl_core STATIC
   mass_matrix.cc
   model_slots.cc
   motion.cc
+  runge_kutta_stepper.cc
   series.cc
   sundials_util.cc)
 add_library(vsl::core ALIAS vsl_core)

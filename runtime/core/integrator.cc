@@ -3,24 +3,15 @@
 #include <cmath>
 #include <memory>
 
-#include <arkode/arkode_butcher.h>
-#include <arkode/arkode_erkstep.h>
 #include <fmt/format.h>
 
-#include "runtime/core/sundials_util.h"
+#include "runtime/core/arkode_stepper.h"
+#include "runtime/core/runge_kutta_stepper.h"
+#include "runtime/core/stepper.h"
 
 namespace vsl::rt {
+namespace internal {
 namespace {
-
-using internal::DescribeArkodeFlag;
-
-struct RunData {
-  MotionEquations* equations = nullptr;
-  const StateLimits* limits = nullptr;
-  double rtol = 0.0, atol = 0.0;
-  std::string error;  // why the run diverged, set by the callbacks
-  bool diverged = false;
-};
 
 // The unit and limit of state k, for messages.
 const char* StateUnit(int k) {
@@ -40,7 +31,8 @@ double Limit(const StateLimits& l, int k) {
   }
 }
 
-// Empty if the state is acceptable, else a sentence naming time, variable and value.
+}  // namespace
+
 std::string CheckState(double t, const double* y, const StateLimits& limits) {
   const auto& names = StateInputNames();
   for (int k = 0; k < 12; ++k) {
@@ -56,61 +48,11 @@ std::string CheckState(double t, const double* y, const StateLimits& limits) {
   return {};
 }
 
-int Rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* d = static_cast<RunData*>(user_data);
-  std::string error;
-  if (!d->equations->Evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), &error)) {
-    d->error = error;
-    d->diverged = true;
-    // Unrecoverable: a non-finite force is not cured by a smaller step.
-    return -1;
-  }
-  return 0;
-}
+}  // namespace internal
 
-// Called by ARKODE after every accepted step, so that a runaway is caught at the step where it
-// happens rather than at the next sample.
-int PostStep(double t, N_Vector y, void* user_data) {
-  auto* d = static_cast<RunData*>(user_data);
-  std::string error = CheckState(t, N_VGetArrayPointer(y), *d->limits);
-  if (error.empty()) return 0;
-  d->error = error;
-  d->diverged = true;
-  return -1;
-}
+namespace {
 
-// Error weights for the adaptive step. ARKODE accepts a step when the weighted RMS norm of
-// the error estimate is <= 1. The seed asks for the error to be below the tolerance for each
-// state variable; scaling the usual weights 1 / (rtol |y_i| + atol) by sqrt(12) turns the RMS
-// into the Euclidean norm, which bounds every component, so that held or idle states do not
-// dilute the error of the moving ones.
-int ErrorWeights(N_Vector y, N_Vector ewt, void* user_data) {
-  const auto* d = static_cast<const RunData*>(user_data);
-  const double* yy = N_VGetArrayPointer(y);
-  double* w = N_VGetArrayPointer(ewt);
-  const double root_n = std::sqrt(12.0);
-  for (int k = 0; k < 12; ++k) w[k] = root_n / (d->rtol * std::abs(yy[k]) + d->atol);
-  return 0;
-}
-
-struct ArkodeMemDeleter {
-  void operator()(void* mem) const { ERKStepFree(&mem); }
-};
-
-struct ButcherDeleter {
-  void operator()(ARKodeButcherTable b) const { ARKodeButcherTable_Free(b); }
-};
-
-// Classical RK4 (Kutta 1901): c = (0, 1/2, 1/2, 1), b = (1/6, 1/3, 1/3, 1/6).
-ARKodeButcherTable MakeRk4Table() {
-  double c[4] = {0.0, 0.5, 0.5, 1.0};
-  double a[16] = {0.0, 0.0, 0.0, 0.0,
-                  0.5, 0.0, 0.0, 0.0,
-                  0.0, 0.5, 0.0, 0.0,
-                  0.0, 0.0, 1.0, 0.0};
-  double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
-  return ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr);
-}
+using internal::CheckState;
 
 SimulationSample MakeSample(double t, const double* y, const MotionEquations& eq) {
   SimulationSample s;
@@ -187,12 +129,6 @@ SimulationResult Simulate(const MotionProblem& problem_in, const SimulationOptio
     result.message = error;
     return result;
   }
-  RunData data;
-  data.equations = &equations;
-  data.limits = &options.limits;
-  data.rtol = options.rtol;
-  data.atol = options.atol;
-
   auto stop = [&](SimulationStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
@@ -206,122 +142,55 @@ SimulationResult Simulate(const MotionProblem& problem_in, const SimulationOptio
     return stop(SimulationStatus::kDiverged, error);
   result.samples.push_back(MakeSample(t0, problem.initial_state.data(), equations));
 
-  internal::ContextPtr ctx = internal::MakeContext(&error);
-  if (!ctx) return stop(SimulationStatus::kSolverFailure, error);
-  internal::VectorPtr y(N_VNew_Serial(12, ctx.get()));
-  if (!y) return stop(SimulationStatus::kSolverFailure, "N_VNew_Serial failed: out of memory.");
-  for (int k = 0; k < 12; ++k) NV_Ith_S(y.get(), k) = problem.initial_state[k];
-
-  std::unique_ptr<void, ArkodeMemDeleter> mem(ERKStepCreate(&Rhs, t0, y.get(), ctx.get()));
-  if (!mem)
-    return stop(SimulationStatus::kSolverFailure,
-                "ERKStepCreate failed: ARKODE could not allocate its memory.");
-  internal::MessageSink sink;
-  int flag;
-  auto call_failed = [&](const char* call, int f) {
-    std::string m = fmt::format("{} failed: {}", call, DescribeArkodeFlag(f));
-    if (!sink.last.empty()) m += ". SUNDIALS says: " + sink.last;
-    return stop(SimulationStatus::kSolverFailure, m);
-  };
-#define VSL_ARK_CALL(call, ...)    \
-  flag = call(__VA_ARGS__);        \
-  if (flag < 0) return call_failed(#call, flag);
-  VSL_ARK_CALL(ERKStepSetErrHandlerFn, mem.get(), &internal::MessageSink::Handler, &sink);
-  VSL_ARK_CALL(ERKStepSetUserData, mem.get(), &data);
-  switch (options.method) {
-    case IntegrationMethod::kRungeKutta4: {
-      std::unique_ptr<ARKodeButcherTableMem, ButcherDeleter> table(MakeRk4Table());
-      if (!table)
-        return stop(SimulationStatus::kSolverFailure,
-                    "ARKodeButcherTable_Create failed for the RK4 table (out of memory).");
-      // ERKStep keeps its own copy of the table.
-      VSL_ARK_CALL(ERKStepSetTable, mem.get(), table.get());
-      break;
-    }
-    case IntegrationMethod::kFehlberg45:
-      VSL_ARK_CALL(ERKStepSetTableNum, mem.get(), ARKODE_FEHLBERG_6_4_5);
-      break;
-    case IntegrationMethod::kCashKarp45:
-      VSL_ARK_CALL(ERKStepSetTableNum, mem.get(), ARKODE_CASH_KARP_6_4_5);
-      break;
-  }
-  if (options.adaptive) {
-    VSL_ARK_CALL(ERKStepWFtolerances, mem.get(), &ErrorWeights);
-    if (options.step > 0.0) {
-      VSL_ARK_CALL(ERKStepSetInitStep, mem.get(), options.step);
-    }
-  } else {
-    VSL_ARK_CALL(ERKStepSetFixedStep, mem.get(), options.step);
-  }
-  VSL_ARK_CALL(ERKStepSetMaxNumSteps, mem.get(), options.max_steps_per_sample);
-  VSL_ARK_CALL(ERKStepSetPostprocessStepFn, mem.get(), &PostStep);
-
-  // Fixed steps stop exactly at every sample (the last step before a sample is shortened only
-  // if the step does not divide the interval). An adaptive run instead takes its samples from
-  // ARKODE's dense output and is stopped only at the end: with SUNDIALS 6.4, stopping an
-  // adaptive run at every sample measurably degrades its global error (up to 4 x rtol in the
-  // damped-oscillator test, against 1 x rtol without), and costs more steps.
   const double t_end = t0 + static_cast<double>(n_samples) * options.sample_interval;
-  if (options.adaptive && n_samples > 0) {
-    VSL_ARK_CALL(ERKStepSetStopTime, mem.get(), t_end);
-  }
+  std::array<double, 12> y = problem.initial_state;
+  std::unique_ptr<internal::Stepper> stepper =
+      options.adaptive || options.fixed_step_engine == FixedStepEngine::kArkode
+          ? internal::MakeArkodeStepper(equations, options, t0, y.data(), t_end, &error)
+          : internal::MakeRungeKuttaStepper(equations, options, t0, y.data(), &error);
+  if (!stepper) return stop(SimulationStatus::kSolverFailure, error);
+
   for (long k = 1; k <= n_samples; ++k) {
     // Sample times from the index, not by accumulation, so that they do not drift.
     const double tout = t0 + static_cast<double>(k) * options.sample_interval;
-    if (!options.adaptive) {
-      VSL_ARK_CALL(ERKStepSetStopTime, mem.get(), tout);
-    }
-    double tret = result.end_time;
-    flag = ERKStepEvolve(mem.get(), tout, y.get(), &tret, ARK_NORMAL);
-    if (flag < 0) {
-      double tcur = tret;
-      if (ERKStepGetCurrentTime(mem.get(), &tcur) == ARK_SUCCESS) result.end_time = tcur;
-      if (data.diverged) {
+    double reached = result.end_time;
+    std::string message;
+    const internal::StepStatus status = stepper->AdvanceTo(tout, y.data(), &reached, &message);
+    if (status != internal::StepStatus::kOk) {
+      result.end_time = reached;
+      if (status == internal::StepStatus::kDiverged) {
         result.status = SimulationStatus::kDiverged;
-        result.message = data.error + fmt::format(
+        result.message = message + fmt::format(
             " The run stopped; {} samples up to t = {:.6g} s are kept.", result.samples.size(),
             result.samples.back().t);
       } else {
         result.status = SimulationStatus::kSolverFailure;
-        result.message = fmt::format(
-            "ERKStepEvolve failed between t = {:.6g} s and {:.6g} s: {}.",
-            result.samples.back().t, tout, DescribeArkodeFlag(flag));
-        if (!sink.last.empty()) result.message += " SUNDIALS says: " + sink.last;
+        result.message = message;
       }
       break;
     }
-    // PostStep has checked every step; the sample is checked again because the stepper may
-    // return at tout after a step that ended exactly there.
-    error = CheckState(tret, N_VGetArrayPointer(y.get()), options.limits);
-    if (error.empty())
-      equations.Evaluate(tret, N_VGetArrayPointer(y.get()), ydot.data(), &error);
+    // The steppers have checked every step; the sample is checked again because a stepper
+    // may return at tout after a step that ended exactly there.
+    error = CheckState(reached, y.data(), options.limits);
+    if (error.empty()) equations.Evaluate(reached, y.data(), ydot.data(), &error);
     if (!error.empty()) {
       result.status = SimulationStatus::kDiverged;
       result.message = error + fmt::format(
           " The run stopped; {} samples up to t = {:.6g} s are kept.", result.samples.size(),
           result.samples.back().t);
-      result.end_time = tret;
+      result.end_time = reached;
       break;
     }
     // The stepper lands on tout within round-off; report the nominal sample time.
-    result.samples.push_back(MakeSample(tout, N_VGetArrayPointer(y.get()), equations));
+    result.samples.push_back(MakeSample(tout, y.data(), equations));
     result.end_time = tout;
   }
   if (result.message.empty()) result.status = SimulationStatus::kCompleted;
 
-  long nsteps = 0, nfe = 0, netf = 0;
   std::string stats_error;
-  if (int f = ERKStepGetNumSteps(mem.get(), &nsteps); f < 0)
-    stats_error = "ERKStepGetNumSteps failed: " + DescribeArkodeFlag(f);
-  if (int f = ERKStepGetNumRhsEvals(mem.get(), &nfe); f < 0)
-    stats_error = "ERKStepGetNumRhsEvals failed: " + DescribeArkodeFlag(f);
-  if (int f = ERKStepGetNumErrTestFails(mem.get(), &netf); f < 0)
-    stats_error = "ERKStepGetNumErrTestFails failed: " + DescribeArkodeFlag(f);
-#undef VSL_ARK_CALL
-  result.steps = nsteps;
-  result.rhs_evaluations = nfe;
-  result.error_test_failures = netf;
-  if (!stats_error.empty() && result.ok()) {
+  if (!stepper->Statistics(&result.steps, &result.rhs_evaluations, &result.error_test_failures,
+                           &stats_error) &&
+      result.ok()) {
     result.status = SimulationStatus::kSolverFailure;
     result.message = stats_error;
   }

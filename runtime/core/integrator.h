@@ -1,6 +1,7 @@
 // Time integration of the seed's equations of motion (section 2.3, eq. (5); see motion.h)
-// with SUNDIALS ARKODE's explicit Runge-Kutta stepper ERKStep. The seed offers a fourth-order
-// Runge-Kutta scheme, Runge-Kutta-Fehlberg and a variable-step Cash-Karp scheme; here:
+// with explicit Runge-Kutta methods (SUNDIALS ARKODE's ERKStep and its tables). The seed
+// offers a fourth-order Runge-Kutta scheme, Runge-Kutta-Fehlberg and a variable-step
+// Cash-Karp scheme; here:
 //   kRungeKutta4  classical RK4 (a user Butcher table), fixed step only
 //   kFehlberg45   ARKODE_FEHLBERG_6_4_5, fixed step or adaptive
 //   kCashKarp45   ARKODE_CASH_KARP_6_4_5, fixed step or adaptive
@@ -10,10 +11,15 @@
 // seed's "fifth-order" schemes); the tests measure both.
 // Adaptive runs keep the error estimate of every state variable below rtol |y_i| + atol.
 //
-// Output is at a fixed sampling interval whatever the internal step. A fixed-step run is
-// stopped exactly at each sample time (ERKStepSetStopTime); an adaptive run takes its samples
-// from ARKODE's dense output (Hermite interpolation within the step) and is stopped only at
-// the end, so that the force model is never evaluated beyond the duration.
+// Output is at a fixed sampling interval whatever the internal step. A fixed-step run lands
+// exactly on each sample time; an adaptive run takes its samples from ARKODE's dense output
+// (Hermite interpolation within the step) and is stopped only at the end, so that the force
+// model is never evaluated beyond the duration.
+//
+// Adaptive runs use ARKODE. Fixed steps run, by default, in the runtime's own explicit
+// Runge-Kutta loop over the same Butcher tables (runge_kutta_stepper.h says why: ARKODE's
+// per-step bookkeeping costs more than a manoeuvring model); FixedStepEngine::kArkode runs
+// them in ERKStep instead, and the tests check that the two agree to round-off.
 #pragma once
 
 #include <array>
@@ -26,6 +32,9 @@
 namespace vsl::rt {
 
 enum class IntegrationMethod { kRungeKutta4, kFehlberg45, kCashKarp45 };
+
+// Who takes fixed steps (adaptive runs are always ARKODE's).
+enum class FixedStepEngine { kRuntime, kArkode };
 
 // A run stops as diverged when a state leaves these bounds (absolute values, SI). The defaults
 // are far beyond any ship motion but catch an unstable run long before overflow.
@@ -50,6 +59,7 @@ struct SimulationOptions {
   double duration = 10.0;    // s; rounded down to a whole number of sample intervals
   double sample_interval = 0.1;      // s
   long max_steps_per_sample = 100000;  // internal steps between two samples
+  FixedStepEngine fixed_step_engine = FixedStepEngine::kRuntime;
   StateLimits limits;
 
   bool IsValid(std::string* error) const;
@@ -59,7 +69,7 @@ enum class SimulationStatus {
   kCompleted,      // reached the end
   kInvalidInput,   // problem or options not valid (nothing integrated)
   kDiverged,       // NaN/Inf or a state beyond the limits; samples up to then are kept
-  kSolverFailure,  // ARKODE failed (too much work, error test failures, ...)
+  kSolverFailure,  // the stepper failed (too much work, error test failures, ...)
 };
 
 struct SimulationSample {

@@ -115,6 +115,40 @@ TEST_CASE("Fixed-step methods show their order on a damped oscillator", "[integr
   }
 }
 
+TEST_CASE("The runtime's fixed-step loop and ARKODE's ERKStep integrate the same scheme",
+          "[integrator]") {
+  BoxHeaveModel box;
+  box.c = 2.0 * 0.05 * std::sqrt(box.Stiffness() * (box.mass + box.a33));
+  const MotionProblem p = HeaveProblem(box, 0.05);
+  for (IntegrationMethod m : {IntegrationMethod::kRungeKutta4, IntegrationMethod::kFehlberg45,
+                              IntegrationMethod::kCashKarp45}) {
+    // 0.03 s does not divide the 0.1 s sampling interval: both shorten the last step.
+    for (double step : {0.02, 0.03}) {
+      SimulationOptions o;
+      o.method = m;
+      o.step = step;
+      o.sample_interval = 0.1;
+      o.duration = 5.0;
+      const SimulationResult own = Simulate(p, o);
+      o.fixed_step_engine = FixedStepEngine::kArkode;
+      const SimulationResult ark = Simulate(p, o);
+      INFO("method " << static_cast<int>(m) << ", step " << step << ": " << own.message
+                     << ark.message);
+      REQUIRE(own.ok());
+      REQUIRE(ark.ok());
+      REQUIRE(own.samples.size() == ark.samples.size());
+      CHECK(own.steps == ark.steps);
+      double worst = 0.0;
+      for (size_t i = 0; i < own.samples.size(); ++i)
+        for (int k = 0; k < 18; ++k)
+          worst = std::max(worst, std::abs(own.samples[i].state[k] - ark.samples[i].state[k]));
+      // The states are of order 0.05 m and 0.1 m/s: this is round-off, not a different scheme
+      // (a different method, or a step cut differently, differs by 1e-7 or more).
+      CHECK(worst < 1e-13);
+    }
+  }
+}
+
 TEST_CASE("Adaptive Fehlberg and Cash-Karp meet their tolerance", "[integrator]") {
   BoxHeaveModel box;
   box.c = 2.0 * 0.05 * std::sqrt(box.Stiffness() * (box.mass + box.a33));

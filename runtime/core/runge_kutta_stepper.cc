@@ -1,0 +1,126 @@
+#include "runtime/core/runge_kutta_stepper.h"
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "runtime/core/butcher_tables.h"
+
+namespace vsl::rt::internal {
+namespace {
+
+constexpr int kStates = 12;
+
+class RungeKuttaStepper : public Stepper {
+ public:
+  RungeKuttaStepper(MotionEquations& equations, const SimulationOptions& options)
+      : equations_(equations), options_(options) {}
+
+  bool Setup(double t0, const double* y0, std::string* error) {
+    ButcherTablePtr table = TableFor(options_.method);
+    if (!table) {
+      if (error) *error = "Building the Butcher table of the integration method failed.";
+      return false;
+    }
+    stages_ = table->stages;
+    a_.assign(static_cast<size_t>(stages_) * stages_, 0.0);
+    b_.assign(table->b, table->b + stages_);
+    c_.assign(table->c, table->c + stages_);
+    for (int i = 0; i < stages_; ++i)
+      for (int j = 0; j < i; ++j) a_[static_cast<size_t>(i) * stages_ + j] = table->A[i][j];
+    k_.assign(static_cast<size_t>(stages_) * kStates, 0.0);
+    t_ = t0;
+    for (int s = 0; s < kStates; ++s) y_[s] = y0[s];
+    return true;
+  }
+
+  StepStatus AdvanceTo(double tout, double* y, double* t_reached, std::string* message) override {
+    const double h = options_.step;
+    const double start = t_;
+    // Whole steps of h, the last one ending exactly at tout (shortened when h does not divide
+    // the interval); the tolerance keeps round-off from adding a sliver of a step.
+    const double n_real = std::ceil((tout - start) / h - 1e-9);
+    if (n_real > static_cast<double>(options_.max_steps_per_sample)) {
+      *message = fmt::format(
+          "Between t = {:.6g} s and {:.6g} s the step of {:.6g} s needs more than the allowed "
+          "{} steps; choose a longer step or raise the limit.",
+          start, tout, h, options_.max_steps_per_sample);
+      return StepStatus::kFailure;
+    }
+    const long n = std::max(1L, static_cast<long>(n_real));
+    for (long i = 0; i < n; ++i) {
+      // Step times from the index, not by accumulation, so that they do not drift.
+      const double t = start + static_cast<double>(i) * h;
+      const double t_next = i + 1 == n ? tout : start + static_cast<double>(i + 1) * h;
+      if (!Step(t, t_next - t, message)) {
+        *t_reached = t_;
+        for (int s = 0; s < kStates; ++s) y[s] = y_[s];
+        return StepStatus::kDiverged;
+      }
+    }
+    for (int s = 0; s < kStates; ++s) y[s] = y_[s];
+    *t_reached = t_;
+    return StepStatus::kOk;
+  }
+
+  bool Statistics(long* steps, long* rhs_evaluations, long* error_test_failures,
+                  std::string*) const override {
+    *steps = steps_;
+    *rhs_evaluations = rhs_evaluations_;
+    *error_test_failures = 0;
+    return true;
+  }
+
+ private:
+  // One step from (t, y_) of length h; y_ and t_ are left unchanged if it fails.
+  bool Step(double t, double h, std::string* message) {
+    double stage[kStates];
+    for (int i = 0; i < stages_; ++i) {
+      for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
+      for (int j = 0; j < i; ++j) {
+        const double a = a_[static_cast<size_t>(i) * stages_ + j];
+        if (a == 0.0) continue;
+        const double* kj = &k_[static_cast<size_t>(j) * kStates];
+        for (int s = 0; s < kStates; ++s) stage[s] += h * a * kj[s];
+      }
+      ++rhs_evaluations_;
+      if (!equations_.Evaluate(t + c_[i] * h, stage, &k_[static_cast<size_t>(i) * kStates],
+                               message))
+        return false;
+    }
+    double next[kStates];
+    for (int s = 0; s < kStates; ++s) next[s] = y_[s];
+    for (int i = 0; i < stages_; ++i) {
+      if (b_[i] == 0.0) continue;
+      const double* ki = &k_[static_cast<size_t>(i) * kStates];
+      for (int s = 0; s < kStates; ++s) next[s] += h * b_[i] * ki[s];
+    }
+    *message = CheckState(t + h, next, options_.limits);
+    if (!message->empty()) return false;
+    for (int s = 0; s < kStates; ++s) y_[s] = next[s];
+    t_ = t + h;
+    ++steps_;
+    return true;
+  }
+
+  MotionEquations& equations_;
+  const SimulationOptions options_;
+  int stages_ = 0;
+  std::vector<double> a_, b_, c_, k_;
+  double y_[kStates] = {};
+  double t_ = 0.0;
+  long steps_ = 0, rhs_evaluations_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Stepper> MakeRungeKuttaStepper(MotionEquations& equations,
+                                               const SimulationOptions& options, double t0,
+                                               const double* y0, std::string* error) {
+  auto stepper = std::make_unique<RungeKuttaStepper>(equations, options);
+  if (!stepper->Setup(t0, y0, error)) return nullptr;
+  return stepper;
+}
+
+}  // namespace vsl::rt::internal

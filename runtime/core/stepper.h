@@ -1,0 +1,37 @@
+// Internal to runtime/core: what Simulate asks of a time stepper. Two implement it:
+//   ArkodeStepper      SUNDIALS ARKODE's ERKStep: every adaptive run, and fixed steps on request
+//   RungeKuttaStepper  a plain fixed-step explicit Runge-Kutta loop over a Butcher table
+// Both check the state after every step, so that a runaway is reported at the step where it
+// happens.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "runtime/core/integrator.h"
+#include "runtime/core/motion.h"
+
+namespace vsl::rt::internal {
+
+enum class StepStatus {
+  kOk,        // reached tout
+  kDiverged,  // a force, an acceleration or a state became unusable; the message says which
+  kFailure,   // the stepper itself failed (too much work, allocation, ...)
+};
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // Advances y (12 states) from the current time to tout. On failure *t_reached is the last
+  // time the stepper got to and *message a sentence for the user.
+  virtual StepStatus AdvanceTo(double tout, double* y, double* t_reached,
+                               std::string* message) = 0;
+  // Internal steps, right-hand-side evaluations and rejected steps so far.
+  virtual bool Statistics(long* steps, long* rhs_evaluations, long* error_test_failures,
+                          std::string* error) const = 0;
+};
+
+// Empty if the state is acceptable, else a sentence naming time, variable and value.
+std::string CheckState(double t, const double* y, const StateLimits& limits);
+
+}  // namespace vsl::rt::internal
