@@ -84,19 +84,47 @@ bool MotionProblem::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+
+// c(nu) of motion.h, written out in scalars (it runs at every force evaluation, where Eigen's
+// temporaries for five cross products cost more than the arithmetic). rb = (m, xG, yG, zG,
+// then I_O row by row); c is added to *out with a minus sign, i.e. out += f_cp.
+inline void AddCentripetal(const double* rb, const double* nu, double* out) {
+  const double u = nu[0], v = nu[1], p = nu[3], q = nu[4], r = nu[5];
+  const double m = rb[0], gx = rb[1], gy = rb[2], gz = rb[3];
+  const double* I = rb + 4;
+  // Omega x U and Omega x omega, with Omega = (0, 0, r). The frame turns about z only, so
+  // the heave velocity w has no part in them.
+  const double fu_x = -r * v, fu_y = r * u;
+  const double fw_x = -r * q, fw_y = r * p;
+  // omega x (omega x r_G) = omega (omega . r_G) - r_G |omega|^2.
+  const double wg = p * gx + q * gy + r * gz, ww = p * p + q * q + r * r;
+  const double iw_x = I[0] * p + I[1] * q + I[2] * r;
+  const double iw_y = I[3] * p + I[4] * q + I[5] * r;
+  const double iw_z = I[6] * p + I[7] * q + I[8] * r;
+  out[0] -= m * (fu_x + fw_y * gz + p * wg - gx * ww);
+  out[1] -= m * (fu_y - fw_x * gz + q * wg - gy * ww);
+  out[2] -= m * (fw_x * gy - fw_y * gx + r * wg - gz * ww);
+  // I_O (Omega x omega) + omega x (I_O omega) + m r_G x (Omega x U); (Omega x U)_z = 0.
+  out[3] -= I[0] * fw_x + I[1] * fw_y + (q * iw_z - r * iw_y) - m * gz * fu_y;
+  out[4] -= I[3] * fw_x + I[4] * fw_y + (r * iw_x - p * iw_z) + m * gz * fu_x;
+  out[5] -= I[6] * fw_x + I[7] * fw_y + (p * iw_y - q * iw_x) + m * (gx * fu_y - gy * fu_x);
+}
+
+void PackRigidBody(const MassProperties& props, double* rb) {
+  rb[0] = props.mass;
+  for (int i = 0; i < 3; ++i) rb[1 + i] = props.cog(i);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rb[4 + 3 * i + j] = props.inertia_about_origin(i, j);
+}
+
+}  // namespace
+
 Vector6d RigidBodyCentripetalForce(const MassProperties& props, const Vector6d& nu) {
-  const Eigen::Vector3d U = nu.head<3>();
-  const Eigen::Vector3d w = nu.tail<3>();
-  const Eigen::Vector3d omega_frame(0.0, 0.0, w.z());
-  const Eigen::Vector3d& rg = props.cog;
-  const double m = props.mass;
-  const Eigen::Vector3d frame_u = omega_frame.cross(U);
-  const Eigen::Vector3d frame_w = omega_frame.cross(w);
-  Vector6d c;
-  c.head<3>() = m * (frame_u + frame_w.cross(rg) + w.cross(w.cross(rg)));
-  c.tail<3>() = props.inertia_about_origin * frame_w +
-                w.cross(props.inertia_about_origin * w) + m * rg.cross(frame_u);
-  return -c;
+  double rb[13], out[6] = {};
+  PackRigidBody(props, rb);
+  AddCentripetal(rb, nu.data(), out);
+  return Eigen::Map<const Vector6d>(out);
 }
 
 MotionEquations::MotionEquations(const MotionProblem& problem)
@@ -108,9 +136,14 @@ MotionEquations::MotionEquations(const MotionProblem& problem)
   cols_ = JacobianColumns(info);
   jac_.assign(6 * static_cast<size_t>(cols_), 0.0);
   mass_matrix_ = RigidBodyMassMatrix(problem.mass);
+  PackRigidBody(problem.mass, rigid_body_);
   added_.setZero();
   for (int k = 0; k < 6; ++k)
     if (problem.free_dofs[k]) free_[nfree_++] = k;
+  for (int k = 0; k < 12; ++k)
+    if (slots_.state[k] >= 0) state_slots_.emplace_back(slots_.state[k], k);
+  for (int k = kUdot; k <= kRdot; ++k)
+    if (slots_.state[k] >= 0) acceleration_slots_.push_back(slots_.state[k]);
 }
 
 void MotionEquations::PrepareInputs(double t, const double* y) {
@@ -120,10 +153,8 @@ void MotionEquations::PrepareInputs(double t, const double* y) {
     for (int k = 0; k < 6; ++k) state18[12 + k] = acc_(k);
     problem_.control_law(t, state18, inputs_.data());
   }
-  for (int k = 0; k < 12; ++k)
-    if (slots_.state[k] >= 0) inputs_[slots_.state[k]] = y[k];
-  for (int k = kUdot; k <= kRdot; ++k)
-    if (slots_.state[k] >= 0) inputs_[slots_.state[k]] = 0.0;
+  for (const auto& [slot, k] : state_slots_) inputs_[slot] = y[k];
+  for (int slot : acceleration_slots_) inputs_[slot] = 0.0;
   if (slots_.time >= 0) inputs_[slots_.time] = t;
 }
 
@@ -229,12 +260,21 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
       }
     }
   }
-  // Factored here once; with AddedMassUpdate::kOnce the factors serve the whole run.
+  // Factored here once; with AddedMassUpdate::kOnce the inverse serves the whole run (a
+  // 3 x 3 product is a fraction of the substitutions).
   if (!FactorFreeBlock()) {
     if (error)
       *error = "The mass matrix M + A restricted to the free degrees of freedom is singular at "
                "the initial state; check the mass, inertia and added-mass coefficients.";
     return false;
+  }
+  // Zero rows and columns for the held DOFs, so that one dense 6 x 6 product serves.
+  for (auto& row : inverse_) for (double& x : row) x = 0.0;
+  for (int j = 0; j < nfree_; ++j) {
+    double e[6] = {};
+    e[j] = 1.0;
+    lu_.Solve(e);
+    for (int i = 0; i < nfree_; ++i) inverse_[free_[i]][free_[j]] = e[i];
   }
   acc_.setZero();
   return true;
@@ -245,44 +285,52 @@ bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::str
   PrepareInputs(t, y);
   double f[6];
   model_.Total(inputs_.data(), params_.data(), f);
-  for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(f[i])) {
-      if (error)
-        *error = fmt::format("At t = {:.6g} s the force model returned {} = {} (not finite).", t,
-                             ForceComponentNames()[i], f[i]);
-      return false;
-    }
-    f0_(i) = f[i];
+  // One test for the common case; the sum of finite forces is finite short of overflow.
+  if (!std::isfinite(f[0] + f[1] + f[2] + f[3] + f[4] + f[5])) {
+    for (int i = 0; i < 6; ++i)
+      if (!std::isfinite(f[i])) {
+        if (error)
+          *error = fmt::format("At t = {:.6g} s the force model returned {} = {} (not finite).",
+                               t, ForceComponentNames()[i], f[i]);
+        return false;
+      }
   }
-  if (problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation &&
-      !ComputeAddedMass(t, error))
-    return false;
+  for (int i = 0; i < 6; ++i) f0_(i) = f[i];
+  const bool every = problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation;
+  if (every && !ComputeAddedMass(t, error)) return false;
 
-  Vector6d nu;
-  for (int k = 0; k < 6; ++k) nu(k) = y[6 + k];
-  Vector6d rhs = f0_;
-  if (problem_.rigid_body_centripetal) rhs += RigidBodyCentripetalForce(problem_.mass, nu);
+  double rhs[6] = {f[0], f[1], f[2], f[3], f[4], f[5]};
+  if (problem_.rigid_body_centripetal) AddCentripetal(rigid_body_, y + 6, rhs);
 
   // Held DOFs have zero acceleration, so only the free rows and columns of (M + A) enter; the
   // held rows would give the constraint forces, which nobody needs here.
-  if (problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation && !FactorFreeBlock()) {
-    if (error)
-      *error = fmt::format(
-          "At t = {:.6g} s the mass matrix M + A is singular on the free degrees of freedom.", t);
-    return false;
-  }
-  double b[6];
-  for (int a = 0; a < nfree_; ++a) b[a] = rhs(free_[a]);
-  lu_.Solve(b);
-  acc_.setZero();
-  for (int a = 0; a < nfree_; ++a) acc_(free_[a]) = b[a];
-  for (int k = 0; k < 6; ++k)
-    if (!std::isfinite(acc_(k))) {
+  double acc[6] = {};
+  if (every) {
+    if (!FactorFreeBlock()) {
       if (error)
-        *error = fmt::format("At t = {:.6g} s the acceleration {} is not finite.", t,
-                             StateInputNames()[kUdot + k]);
+        *error = fmt::format(
+            "At t = {:.6g} s the mass matrix M + A is singular on the free degrees of freedom.",
+            t);
       return false;
     }
+    double b[6];
+    for (int a = 0; a < nfree_; ++a) b[a] = rhs[free_[a]];
+    lu_.Solve(b);
+    for (int a = 0; a < nfree_; ++a) acc[free_[a]] = b[a];
+  } else {
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) acc[i] += inverse_[i][j] * rhs[j];
+  }
+  if (!std::isfinite(acc[0] + acc[1] + acc[2] + acc[3] + acc[4] + acc[5])) {
+    for (int k = 0; k < 6; ++k)
+      if (!std::isfinite(acc[k])) {
+        if (error)
+          *error = fmt::format("At t = {:.6g} s the acceleration {} is not finite.", t,
+                               StateInputNames()[kUdot + k]);
+        return false;
+      }
+  }
+  for (int k = 0; k < 6; ++k) acc_(k) = acc[k];
 
   const double psi = y[kPsi], c = std::cos(psi), s = std::sin(psi);
   ydot[kX] = y[kU] * c - y[kV] * s;
@@ -291,7 +339,7 @@ bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::str
   ydot[kPhi] = y[kP];
   ydot[kTheta] = y[kQ];
   ydot[kPsi] = y[kR];
-  for (int k = 0; k < 6; ++k) ydot[6 + k] = acc_(k);
+  for (int k = 0; k < 6; ++k) ydot[6 + k] = acc[k];
   return true;
 }
 

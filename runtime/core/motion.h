@@ -38,6 +38,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "runtime/core/force_model.h"
@@ -135,6 +136,12 @@ class MotionEquations {
   std::array<int, 6> free_{};
   int nfree_ = 0;
   SmallLu lu_;
+  // (M + A)^-1 on the free block, zero elsewhere, for AddedMassUpdate::kOnce.
+  double inverse_[6][6] = {};
+  double rigid_body_[13] = {};  // m, CG, I_O (row by row), for the centripetal terms
+  // (input slot, state index) of the states the model reads, and the slots of udot..rdot.
+  std::vector<std::pair<int, int>> state_slots_;
+  std::vector<int> acceleration_slots_;
   long evaluations_ = 0;
 };
 

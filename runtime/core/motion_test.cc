@@ -57,6 +57,20 @@ TEST_CASE("Planar centripetal terms match m(u' - rv - xG r^2 - yG r') = X", "[mo
   CHECK(f(4) == Approx(m * zg * r * v - r * r * t(0, 2)));
 }
 
+TEST_CASE("Centripetal terms in all six velocities match the vector form of motion.h", "[motion]") {
+  MassProperties p = MassPropertiesFromRadiiOfGyration(2000.0, {1.5, 0.4, -0.3}, 1.2, 4, 4.5);
+  Vector6d nu;
+  nu << 3.0, -0.7, 0.2, 0.05, -0.08, 0.25;
+  const Eigen::Vector3d U = nu.head<3>(), w = nu.tail<3>(), omega(0, 0, nu(5));
+  const Eigen::Vector3d& rg = p.cog;
+  const Eigen::Matrix3d& I = p.inertia_about_origin;
+  Vector6d c;
+  c.head<3>() = p.mass * (omega.cross(U) + omega.cross(w).cross(rg) + w.cross(w.cross(rg)));
+  c.tail<3>() = I * omega.cross(w) + w.cross(I * w) + p.mass * rg.cross(omega.cross(U));
+  const Vector6d f = RigidBodyCentripetalForce(p, nu);
+  for (int k = 0; k < 6; ++k) CHECK(f(k) == Approx(-c(k)).epsilon(1e-13).margin(1e-9));
+}
+
 TEST_CASE("A force-free body keeps its CG on a straight line while it spins", "[motion]") {
   // The decisive test of a_cp with a CG offset: in frame A the velocities rotate and the
   // origin O circles around G, but G must move uniformly in E and r must stay constant.
