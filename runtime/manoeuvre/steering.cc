@@ -22,6 +22,7 @@ RudderResponse Steering::Evaluate(double t_s, double psi_rad, double r_rad_s) {
   // replaced: undo them, newest first, so that the order ends as it was before the earliest.
   while (!history_.empty() && history_.back().t_s >= t_s) {
     order_->Restore(*history_.back().before);  // in place: references to order() stay valid
+    spare_.push_back(std::move(history_.back().before));
     history_.pop_back();
   }
   double rudder = rudder_.ClampOrder(initial_rudder_rad_);
@@ -29,13 +30,27 @@ RudderResponse Steering::Evaluate(double t_s, double psi_rad, double r_rad_s) {
     const Segment& last = history_.back();
     rudder = rudder_.Advance(last.rudder_rad, last.order_rad, t_s - last.t_s);
   }
-  std::unique_ptr<RudderOrder> before = order_->Clone();
+  // Copies of the order law are recycled: one per stage of a Runge-Kutta step would
+  // otherwise be a heap allocation per force evaluation.
+  std::unique_ptr<RudderOrder> before;
+  if (spare_.empty()) {
+    before = order_->Clone();
+  } else {
+    before = std::move(spare_.back());
+    spare_.pop_back();
+    before->Restore(*order_);
+  }
   last_order_rad_ = rudder_.ClampOrder(order_->Command(t_s, psi_rad, r_rad_s));
   history_.push_back({t_s, rudder, last_order_rad_, std::move(before)});
   // An integrator goes back at most to the start of its current step: a short memory is
-  // plenty, and the oldest entries are never needed again.
+  // plenty, and the oldest entries are never needed again. Trimmed in bulk, so that the
+  // history stays a plain vector that allocates nothing once warm.
   constexpr std::size_t kMemory = 64;
-  while (history_.size() > kMemory) history_.pop_front();
+  if (history_.size() >= 2 * kMemory) {
+    const auto keep_from = history_.end() - static_cast<std::ptrdiff_t>(kMemory);
+    for (auto it = history_.begin(); it != keep_from; ++it) spare_.push_back(std::move(it->before));
+    history_.erase(history_.begin(), keep_from);
+  }
   return {last_order_rad_, rudder, rudder_.Rate(rudder, last_order_rad_)};
 }
 

@@ -16,10 +16,10 @@
 // This folder knows nothing of the integrator, so RudderLaw is a plain std::function.
 #pragma once
 
-#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/manoeuvre/rudder.h"
 #include "runtime/manoeuvre/rudder_order.h"
@@ -83,7 +83,8 @@ class Steering {
     double order_rad;
     std::unique_ptr<RudderOrder> before;
   };
-  std::deque<Segment> history_;
+  std::vector<Segment> history_;
+  std::vector<std::unique_ptr<RudderOrder>> spare_;  // copies no longer in the history
   double initial_rudder_rad_ = 0.0;
 };
 
