@@ -5,6 +5,7 @@
 //   3. solver and integrator overhead on compiled models against their force evaluations.
 //   4. a Mariner turning circle against the same model and RK4 written by hand.
 //   5. whole-process time of `vsl check` and `vsl eval` on the bundled box.
+// `vsl_bench mariner` (or any of evaluation, compile, runtime, mariner, process) runs one.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -78,7 +79,7 @@ double ProcessMs(const std::string& command) {
 
 }  // namespace
 
-int main() {
+int Evaluation() {
   // 1. Evaluation.
   auto c = Make();
   if (!c->Load({std::string(VSL_SOURCE_DIR) + "/bench/foil.vsl"})) return 1;
@@ -117,6 +118,10 @@ int main() {
                            jit_ns / hand);
   std::cout << fmt::format("  {:<28} {:>9.1f} ns  {:>6.2f}x\n", "interpreter", interp_ns, interp_ns / hand);
 
+  return 0;
+}
+
+int SourceToCallable() {
   // 2. Source to callable, ten modules.
   std::vector<double> load_ms, build_ms, total_ms;
   int cols = 0;
@@ -164,6 +169,10 @@ int main() {
     std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "  JIT of all four", Median(jit_all));
   }
 
+  return 0;
+}
+
+int RuntimeOverhead() {
   // 3. The runtime on compiled models: solver and integrator overhead against the force
   //    evaluations they make, measured in the same run.
   std::cout << "\nruntime on compiled models (median of 7)\n";
@@ -229,6 +238,10 @@ int main() {
                              "box.vsl:heave", r.steps, Median(us), 1e6 / per_step, force_us, (Median(us) - force_us) / force_us);
   }
 
+  return 0;
+}
+
+int MarinerTurn() {
   // 4. A 1000 s Mariner turning circle, RK4 at 0.1 s: VSL (compiled model, ARKODE, the
   //    runtime's equations of motion and rudder order) against the same model and RK4 written
   //    by hand in C++.
@@ -266,6 +279,10 @@ int main() {
     std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "whole process vsl simulate", vsl_process);
   }
 
+  return 0;
+}
+
+int WholeProcesses() {
   // 5. Whole processes.
   std::string vsl = VSL_BINARY;
   std::string box = std::string(VSL_SOURCE_DIR) + "/models/examples/box.vsl";
@@ -278,5 +295,28 @@ int main() {
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl check box.vsl", check);
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl eval box.vsl (JIT)", eval);
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl eval box.vsl --interp", eval_i);
+  return 0;
+}
+
+// With no arguments every section runs; otherwise the named ones (evaluation, compile,
+// runtime, mariner, process), so that one figure can be re-measured in seconds.
+int main(int argc, char** argv) {
+  const std::vector<std::pair<std::string, int (*)()>> sections = {
+      {"evaluation", &Evaluation}, {"compile", &SourceToCallable}, {"runtime", &RuntimeOverhead},
+      {"mariner", &MarinerTurn},   {"process", &WholeProcesses}};
+  std::vector<std::string> wanted(argv + 1, argv + argc);
+  for (const std::string& w : wanted) {
+    bool known = false;
+    for (const auto& s : sections) known = known || s.first == w;
+    if (!known) {
+      std::cerr << "vsl_bench: no section '" << w
+                << "'; choose from evaluation, compile, runtime, mariner, process\n";
+      return 2;
+    }
+  }
+  for (const auto& [name, run] : sections) {
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), name) == wanted.end()) continue;
+    if (int rc = run(); rc != 0) return rc;
+  }
   return 0;
 }
