@@ -71,7 +71,7 @@ class Emitter {
         case Op::kAcos: r = Libm("acos", {A(n.a)}); break;
         case Op::kAtan: r = Libm("atan", {A(n.a)}); break;
         case Op::kAtan2: r = Libm("atan2", {A(n.a), A(n.b)}); break;
-        case Op::kHypot: r = Libm("hypot", {A(n.a), A(n.b)}); break;
+        case Op::kHypot: r = Hypot(A(n.a), A(n.b)); break;
         case Op::kSign: {
           auto* zero = llvm::ConstantFP::get(dbl_, 0.0);
           auto* neg = b_.CreateSelect(b_.CreateFCmpOLT(A(n.a), zero), llvm::ConstantFP::get(dbl_, -1.0), zero);
@@ -130,6 +130,32 @@ class Emitter {
       f->setOnlyAccessesInaccessibleMemory();
     }
     return b_.CreateCall(callee, args);
+  }
+  // hypot(a, b) as sqrt(a^2 + b^2) when the larger magnitude is far from overflow and
+  // underflow (then the two differ by an ulp at most), and libm's hypot otherwise. The call
+  // costs several times the whole square root, and speeds are hypot(u, v) in every model.
+  llvm::Value* Hypot(llvm::Value* a, llvm::Value* b) {
+    llvm::Value* larger = Intrinsic(llvm::Intrinsic::maxnum, {Intrinsic(llvm::Intrinsic::fabs, {a}),
+                                                              Intrinsic(llvm::Intrinsic::fabs, {b})});
+    // False for NaN, zero and infinities too, which go to libm.
+    llvm::Value* safe = b_.CreateAnd(b_.CreateFCmpOLT(larger, llvm::ConstantFP::get(dbl_, 1e150)),
+                                     b_.CreateFCmpOGT(larger, llvm::ConstantFP::get(dbl_, 1e-150)));
+    llvm::Function* f = b_.GetInsertBlock()->getParent();
+    auto* fast_block = llvm::BasicBlock::Create(ctx_, "hypot_fast", f);
+    auto* libm_block = llvm::BasicBlock::Create(ctx_, "hypot_libm", f);
+    auto* done_block = llvm::BasicBlock::Create(ctx_, "hypot_done", f);
+    b_.CreateCondBr(safe, fast_block, libm_block);
+    b_.SetInsertPoint(fast_block);
+    llvm::Value* fast = Intrinsic(llvm::Intrinsic::sqrt, {b_.CreateFAdd(b_.CreateFMul(a, a), b_.CreateFMul(b, b))});
+    b_.CreateBr(done_block);
+    b_.SetInsertPoint(libm_block);
+    llvm::Value* slow = Libm("hypot", {a, b});
+    b_.CreateBr(done_block);
+    b_.SetInsertPoint(done_block);
+    llvm::PHINode* phi = b_.CreatePHI(dbl_, 2);
+    phi->addIncoming(fast, fast_block);
+    phi->addIncoming(slow, libm_block);
+    return phi;
   }
   llvm::Value* Helper(const char* name, int table, std::vector<llvm::Value*> args) {
     std::vector<llvm::Type*> types(args.size() + 1, dbl_);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -103,4 +104,40 @@ TEST_CASE("a runtime function is called with its partials", "[jit]") {
   CHECK(calls > 0);
   vsl::VesselOptions missing;
   CHECK_FALSE(vsl::CompiledVessel::Build(*c, "V", missing));
+}
+
+TEST_CASE("hypot keeps libm's range: no overflow, no underflow, infinities win over NaN", "[jit]") {
+  // The JIT takes sqrt(u^2 + v^2) in the ordinary range and calls libm outside it.
+  auto c = Make();
+  fs::path dir = fs::temp_directory_path() / "vsl_hypot_test";
+  fs::create_directories(dir);
+  fs::path file = dir / "hypot.vsl";
+  {
+    std::ofstream out(file);
+    out << "module H { state u: m/s; state v: m/s;\n"
+           "  force in A = [hypot(u, v) * 1 N*s/m, 0 N, 0 N]; }\n"
+           "vessel V { use H; }\n";
+  }
+  REQUIRE(c->Load({file.string()}));
+  vsl::VesselOptions o;
+  auto v = vsl::CompiledVessel::Build(*c, "V", o);
+  REQUIRE(v);
+  const auto& f = v->functions();
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  const std::pair<double, double> cases[] = {{3, -4},      {1e200, 1e200}, {1e-200, -1e-200},
+                                             {0, 0},       {-0.0, 1e-310}, {inf, nan},
+                                             {1e308, 1e308}, {7.7, 0.01}};
+  for (auto [a, b] : cases) {
+    std::vector<double> in(f.inputs.size(), 0.0), out(6);
+    in[f.FindInput("u")] = a;
+    in[f.FindInput("v")] = b;
+    v->Total(in.data(), f.param_values.data(), out.data());
+    INFO("hypot(" << a << ", " << b << ")");
+    const double expected = std::hypot(a, b);
+    if (std::isinf(expected)) {
+      CHECK(std::isinf(out[0]));
+    } else {
+      CHECK(out[0] == Approx(expected).epsilon(4e-16));
+    }
+  }
 }

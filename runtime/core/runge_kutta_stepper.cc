@@ -30,6 +30,10 @@ class RungeKuttaStepper : public Stepper {
     for (int i = 0; i < stages_; ++i)
       for (int j = 0; j < i; ++j) a_[static_cast<size_t>(i) * stages_ + j] = table->A[i][j];
     k_.assign(static_cast<size_t>(stages_) * kStates, 0.0);
+    const StateLimits& l = options_.limits;
+    const double limits[kStates] = {l.track, l.track, l.heave, l.heel_pitch, l.heel_pitch, l.yaw,
+                                    l.speed, l.speed, l.speed, l.rate,       l.rate,       l.rate};
+    for (int s = 0; s < kStates; ++s) limit_[s] = limits[s];
     t_ = t0;
     for (int s = 0; s < kStates; ++s) y_[s] = y0[s];
     return true;
@@ -79,10 +83,10 @@ class RungeKuttaStepper : public Stepper {
     for (int i = 0; i < stages_; ++i) {
       for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
       for (int j = 0; j < i; ++j) {
-        const double a = a_[static_cast<size_t>(i) * stages_ + j];
-        if (a == 0.0) continue;
+        const double ha = h * a_[static_cast<size_t>(i) * stages_ + j];
+        if (ha == 0.0) continue;  // most of RK4's table
         const double* kj = &k_[static_cast<size_t>(j) * kStates];
-        for (int s = 0; s < kStates; ++s) stage[s] += h * a * kj[s];
+        for (int s = 0; s < kStates; ++s) stage[s] += ha * kj[s];
       }
       ++rhs_evaluations_;
       if (!equations_.Evaluate(t + c_[i] * h, stage, &k_[static_cast<size_t>(i) * kStates],
@@ -92,16 +96,26 @@ class RungeKuttaStepper : public Stepper {
     double next[kStates];
     for (int s = 0; s < kStates; ++s) next[s] = y_[s];
     for (int i = 0; i < stages_; ++i) {
-      if (b_[i] == 0.0) continue;
+      const double hb = h * b_[i];
+      if (hb == 0.0) continue;
       const double* ki = &k_[static_cast<size_t>(i) * kStates];
-      for (int s = 0; s < kStates; ++s) next[s] += h * b_[i] * ki[s];
+      for (int s = 0; s < kStates; ++s) next[s] += hb * ki[s];
     }
-    *message = CheckState(t + h, next, options_.limits);
-    if (!message->empty()) return false;
+    if (!StateAcceptable(next)) {
+      *message = CheckState(t + h, next, options_.limits);
+      if (!message->empty()) return false;
+    }
     for (int s = 0; s < kStates; ++s) y_[s] = next[s];
     t_ = t + h;
     ++steps_;
     return true;
+  }
+
+  // The fast test of CheckState: finite and within the limits; CheckState says what is wrong.
+  bool StateAcceptable(const double* y) const {
+    bool ok = true;
+    for (int s = 0; s < kStates; ++s) ok &= std::abs(y[s]) <= limit_[s];  // false for NaN
+    return ok;
   }
 
   MotionEquations& equations_;
@@ -109,6 +123,7 @@ class RungeKuttaStepper : public Stepper {
   int stages_ = 0;
   std::vector<double> a_, b_, c_, k_;
   double y_[kStates] = {};
+  double limit_[kStates] = {};  // of each state, in the order of StateInputNames
   double t_ = 0.0;
   long steps_ = 0, rhs_evaluations_ = 0;
 };

@@ -57,10 +57,6 @@ Rudder::Options Rudder::MarinerOptions() {
   return o;
 }
 
-double Rudder::ClampOrder(double command_rad) const {
-  return std::clamp(command_rad, -options_.angle_limit_rad, options_.angle_limit_rad);
-}
-
 double Rudder::Rate(double delta_rad, double command_rad) const {
   const double error = ClampOrder(command_rad) - delta_rad;
   const double rate = options_.rate_limit_rad_s;
@@ -91,7 +87,12 @@ double Rudder::Advance(double delta_rad, double command_rad, double dt_s) const 
     remaining_gap = ramp_end_gap;
   }
   if (tc == 0.0) return target;  // ideal servo: the ramp reached the order
-  remaining_gap *= std::exp(-(dt_s - t_ramp) / tc);
+  const double decay_time = dt_s - t_ramp;
+  if (decay_time != cached_dt_s_) {
+    cached_dt_s_ = decay_time;
+    cached_decay_ = std::exp(-decay_time / tc);
+  }
+  remaining_gap *= cached_decay_;
   return target - std::copysign(remaining_gap, error);
 }
 

@@ -14,6 +14,8 @@
 // Angles in rad, rates in rad/s; delta > 0 is starboard rudder (sign_convention.h).
 #pragma once
 
+#include <algorithm>
+
 #include <limits>
 #include <string>
 
@@ -49,7 +51,9 @@ class Rudder {
   const Options& options() const { return options_; }
 
   // The order the servo actually follows: command clamped to the angle limit.
-  double ClampOrder(double command_rad) const;
+  double ClampOrder(double command_rad) const {
+    return std::clamp(command_rad, -options_.angle_limit_rad, options_.angle_limit_rad);
+  }
 
   // delta_dot (rad/s) for the current angle and an order; the order is clamped first.
   // With time_constant_s == 0 this is +-rate (or 0 at the order): use Advance() instead.
@@ -61,6 +65,9 @@ class Rudder {
 
  private:
   Options options_;
+  // exp(-dt / T) of the last Advance: an integrator asks for the same few intervals (its
+  // step, half its step) millions of times. So a Rudder is not to be shared between threads.
+  mutable double cached_dt_s_ = -1.0, cached_decay_ = 0.0;
 };
 
 }  // namespace vsl::rt::manoeuvre
