@@ -257,7 +257,7 @@ int MarinerTurn() {
     std::vector<double> vsl_ms, hand_ms;
     vsl::cli::InstationaryRun run;
     vsl::bench::MarinerRun hand;
-    for (int rep = 0; rep < 7; ++rep) {
+    for (int rep = 0; rep < 21; ++rep) {
       auto t0 = Clock::now();
       run = vsl::cli::RunInstationary(plan, *lv, cc->program(), cc->diagnostics());
       auto t1 = Clock::now();
@@ -268,7 +268,7 @@ int MarinerTurn() {
     }
     if (!run.ok || !run.result.ok()) return 1;
     const auto& last = run.samples.back();
-    std::cout << "\nMariner 20 deg turning circle, 1000 s, RK4 0.1 s (median of 7)\n";
+    std::cout << "\nMariner 20 deg turning circle, 1000 s, RK4 0.1 s (median of 21)\n";
     std::cout << fmt::format("  {:<28} {:>9.2f} ms  {:>6.2f}x\n", "hand-written C++ + RK4", Median(hand_ms), 1.0);
     std::cout << fmt::format("  {:<28} {:>9.2f} ms  {:>6.2f}x   (target: within 1.5x)\n", "VSL (JIT + ARKODE)",
                              Median(vsl_ms), Median(vsl_ms) / Median(hand_ms));

@@ -182,14 +182,10 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     if (int slot = f.FindInput(kStateNames[k]); slot >= 0) state_slots.emplace_back(slot, k);
   auto wall0 = std::chrono::steady_clock::now();
   double next_print = 0;
-  mp.control_law = [&](double t, const double* s, double* in) {
-    if (steering) in[rudder_slot] = steering->Evaluate(t, s[5], s[11]).rudder_rad;
-    if (!laws.empty()) {
-      std::copy(in, in + f.inputs.size(), law_inputs.begin());
-      for (auto [slot, k] : state_slots) law_inputs[slot] = s[k];
-      law_inputs.back() = t;
-      for (size_t i = 0; i < laws.size(); ++i) laws[i]->Run(law_inputs.data(), nullptr, &in[plan.laws[i].slot]);
-    }
+  // The rudder order is decided once per accepted step and held (Steering::Sample); the
+  // rudder follows it at every evaluation.
+  mp.sampled_control = [&](double t, const double* s) {
+    if (steering) steering->Sample(t, s[5], s[11]);
     if (plan.realtime > 0) {
       // Play at the chosen speed: wait until the wall clock catches up with the simulation.
       std::this_thread::sleep_until(wall0 + std::chrono::duration<double>(t / plan.realtime));
@@ -198,6 +194,15 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
                                  t, s[0], s[1], s[5] * kRadToDeg, s[6], s[11] * kRadToDeg);
         next_print = t + 1.0;
       }
+    }
+  };
+  mp.control_law = [&](double t, const double* s, double* in) {
+    if (steering) in[rudder_slot] = steering->Held(t);
+    if (!laws.empty()) {
+      std::copy(in, in + f.inputs.size(), law_inputs.begin());
+      for (auto [slot, k] : state_slots) law_inputs[slot] = s[k];
+      law_inputs.back() = t;
+      for (size_t i = 0; i < laws.size(); ++i) laws[i]->Run(law_inputs.data(), nullptr, &in[plan.laws[i].slot]);
     }
   };
   run.result = rt::Simulate(mp, plan.simulation);

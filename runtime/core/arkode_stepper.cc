@@ -33,11 +33,14 @@ int Rhs(double t, N_Vector y, N_Vector ydot, void* user_data) {
   return 0;
 }
 
-// Called by ARKODE after every accepted step.
+// Called by ARKODE after every accepted step: the state check, then the sampled control.
 int PostStep(double t, N_Vector y, void* user_data) {
   auto* d = static_cast<CallbackData*>(user_data);
   std::string error = CheckState(t, N_VGetArrayPointer(y), *d->limits);
-  if (error.empty()) return 0;
+  if (error.empty()) {
+    d->equations->Sample(t, N_VGetArrayPointer(y));
+    return 0;
+  }
   d->error = error;
   d->diverged = true;
   return -1;

@@ -138,6 +138,7 @@ SimulationResult Simulate(const MotionProblem& problem_in, const SimulationOptio
   std::array<double, 12> ydot{};
   error = CheckState(t0, problem.initial_state.data(), options.limits);
   if (!error.empty()) return stop(SimulationStatus::kInvalidInput, error);
+  equations.Sample(t0, problem.initial_state.data());
   if (!equations.Evaluate(t0, problem.initial_state.data(), ydot.data(), &error))
     return stop(SimulationStatus::kDiverged, error);
   result.samples.push_back(MakeSample(t0, problem.initial_state.data(), equations));

@@ -93,6 +93,17 @@ inline void AddCentripetal(const double* rb, const double* nu, double* out) {
   const double u = nu[0], v = nu[1], p = nu[3], q = nu[4], r = nu[5];
   const double m = rb[0], gx = rb[1], gy = rb[2], gz = rb[3];
   const double* I = rb + 4;
+  if (p == 0.0 && q == 0.0) {
+    // The horizontal-plane manoeuvre (roll and pitch held): the general terms below with
+    // p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
+    const double rr = r * r;
+    out[0] -= m * (-r * v - gx * rr);
+    out[1] -= m * (r * u - gy * rr);
+    out[3] -= -r * (I[5] * r) - m * gz * r * u;
+    out[4] -= r * (I[2] * r) - m * gz * r * v;
+    out[5] -= m * (gx * r * u + gy * r * v);
+    return;
+  }
   // Omega x U and Omega x omega, with Omega = (0, 0, r). The frame turns about z only, so
   // the heave velocity w has no part in them.
   const double fu_x = -r * v, fu_y = r * u;

@@ -64,6 +64,13 @@ bool ParseDofMask(std::string_view list, DofMask* mask, std::string* error);
 // persists between calls: a law may write only what it changes.
 using ControlLaw = std::function<void(double t, const double* state18, double* inputs)>;
 
+// Called at the start of a run and after every accepted step, with the time and the 18-state
+// at the end of the step (the accelerations of the latest evaluation). A sampled controller
+// (a manoeuvre's rudder orders, an autopilot) decides here and holds its decision until the
+// next call, as a digital one does; the control law, which runs at every evaluation, reads
+// it. The stages of a step and rejected steps never reach it, so it needs no undoing.
+using SampledControl = std::function<void(double t, const double* state18)>;
+
 enum class AddedMassUpdate {
   kEveryEvaluation,  // A from the Jacobian at every evaluation (state-dependent added mass)
   kOnce,             // A from the Jacobian at the start only (constant coefficients; faster)
@@ -78,6 +85,7 @@ struct MotionProblem {
   std::array<double, 12> initial_state{};
   DofMask free_dofs = kAllDofs;
   ControlLaw control_law;             // optional
+  SampledControl sampled_control;     // optional
   AddedMassUpdate added_mass_update = AddedMassUpdate::kEveryEvaluation;
   bool rigid_body_centripetal = true;  // include f_cp (switch off only for tests/comparisons)
 
@@ -101,6 +109,15 @@ class MotionEquations {
   // y[12] -> ydot[12]. False, with a sentence naming time and variable, if a force, the added
   // mass or an acceleration is not finite, or (M + A) is singular.
   bool Evaluate(double t, const double* y, double* ydot, std::string* error);
+
+  // Runs the problem's sampled control, if any, at an accepted state y[12].
+  void Sample(double t, const double* y) {
+    if (!problem_.sampled_control) return;
+    double state18[18];
+    for (int k = 0; k < 12; ++k) state18[k] = y[k];
+    for (int k = 0; k < 6; ++k) state18[12 + k] = acc_(k);
+    problem_.sampled_control(t, state18);
+  }
 
   // Of the last Evaluate: the inputs given to the model (control law applied), the
   // accelerations nu' and the force F0.

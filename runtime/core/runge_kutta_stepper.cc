@@ -108,6 +108,7 @@ class RungeKuttaStepper : public Stepper {
     for (int s = 0; s < kStates; ++s) y_[s] = next[s];
     t_ = t + h;
     ++steps_;
+    equations_.Sample(t_, y_);
     return true;
   }
 

@@ -88,11 +88,18 @@ double Rudder::Advance(double delta_rad, double command_rad, double dt_s) const 
   }
   if (tc == 0.0) return target;  // ideal servo: the ramp reached the order
   const double decay_time = dt_s - t_ramp;
-  if (decay_time != cached_dt_s_) {
-    cached_dt_s_ = decay_time;
-    cached_decay_ = std::exp(-decay_time / tc);
+  double decay;
+  if (decay_time == cached_dt_s_[0]) {
+    decay = cached_decay_[0];
+  } else if (decay_time == cached_dt_s_[1]) {
+    decay = cached_decay_[1];
+  } else {
+    decay = std::exp(-decay_time / tc);
+    cached_dt_s_[cache_next_] = decay_time;
+    cached_decay_[cache_next_] = decay;
+    cache_next_ = 1 - cache_next_;
   }
-  remaining_gap *= cached_decay_;
+  remaining_gap *= decay;
   return target - std::copysign(remaining_gap, error);
 }
 

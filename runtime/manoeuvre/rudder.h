@@ -65,9 +65,11 @@ class Rudder {
 
  private:
   Options options_;
-  // exp(-dt / T) of the last Advance: an integrator asks for the same few intervals (its
-  // step, half its step) millions of times. So a Rudder is not to be shared between threads.
-  mutable double cached_dt_s_ = -1.0, cached_decay_ = 0.0;
+  // exp(-dt / T) of the last two intervals of Advance: an integrator asks for the same two
+  // (half its step, its step) millions of times. So a Rudder is not to be shared between
+  // threads.
+  mutable double cached_dt_s_[2] = {-1.0, -1.0}, cached_decay_[2] = {0.0, 0.0};
+  mutable int cache_next_ = 0;
 };
 
 }  // namespace vsl::rt::manoeuvre

@@ -17,6 +17,14 @@ RudderResponse Steering::Update(double t_s, double psi_rad, double r_rad_s, doub
   return {last_order_rad_, rudder_rad, rudder_.Rate(rudder_rad, last_order_rad_)};
 }
 
+void Steering::Sample(double t_s, double psi_rad, double r_rad_s) {
+  const double rudder = Held(t_s);
+  // A sample at the time of the last one decides again (the hold it replaces lasted no time).
+  if (hold_.valid && t_s > hold_.t_s) previous_ = hold_;
+  Update(t_s, psi_rad, r_rad_s, rudder);
+  hold_ = {true, t_s, rudder, last_order_rad_};
+}
+
 RudderResponse Steering::Evaluate(double t_s, double psi_rad, double r_rad_s) {
   // Calls after t_s belong to an attempt the integrator threw away, and a call at t_s is
   // replaced: undo them, newest first, so that the order ends as it was before the earliest.

@@ -1,13 +1,15 @@
 // Steering: a rudder order law and the steering gear together, as the time integrator sees them.
 //
-// Two ways to drive it, after what the integrator can do:
+// Three ways to drive it, after what the integrator can do:
 //  - Update(t, psi, r, rudder): the integrator carries the rudder angle itself. It calls once
 //    per accepted step, gets the order (clamped to the angle limit) and delta_dot, and either
 //    integrates delta_dot as a state (servo with T > 0) or holds the order over the step and
 //    asks Advance() for the rudder at its end (exact for a constant order).
+//  - Sample(t, psi, r) / Held(t): the integrator reports its accepted steps; the order is
+//    decided once per step and held (zero-order hold), the rudder follows it exactly. This is
+//    what vsl simulate uses (runtime/core's sampled control).
 //  - Evaluate(t, psi, r): the integrator has no rudder state and calls its control law at every
-//    stage, possibly going back in time after a rejected step (runtime/core's ControlLaw under
-//    ARKODE). The actual rudder is then the servo's exact response to the piecewise-constant
+//    stage, possibly going back in time after a rejected step. The actual rudder is then the servo's exact response to the piecewise-constant
 //    history of orders. A call at an earlier time than the latest discards what came after it -
 //    those calls belonged to an attempt the integrator threw away: their orders leave the
 //    history and the order law is rolled back to its copy from before them. A repeated call at
@@ -47,6 +49,20 @@ class Steering {
 
   // The rudder is carried here, from initial_rudder_rad at the first call's time.
   RudderResponse Evaluate(double t_s, double psi_rad, double r_rad_s);
+
+  // Zero-order hold, for an integrator that reports its accepted steps (runtime/core's
+  // sampled control): Sample() at the start and after every accepted step decides the order
+  // once, from the state at the end of the step; Held(t) is the rudder at any time since the
+  // previous sample - the servo's exact response to the orders held from each sample to the
+  // next, from initial_rudder_rad at the first. Nothing in the order law changes between two
+  // samples, so the stages and rejected steps of the integrator need no undoing, and a stage
+  // costs one closed-form servo response.
+  void Sample(double t_s, double psi_rad, double r_rad_s);
+  double Held(double t_s) const {
+    if (!hold_.valid) return rudder_.ClampOrder(initial_rudder_rad_);
+    const Hold& h = t_s >= hold_.t_s || !previous_.valid ? hold_ : previous_;
+    return rudder_.Advance(h.rudder_rad, h.order_rad, t_s - h.t_s);
+  }
   void set_initial_rudder(double rudder_rad) { initial_rudder_rad_ = rudder_rad; }
 
   // The rudder angle after dt_s with the order of the last Update() held.
@@ -84,6 +100,12 @@ class Steering {
     std::unique_ptr<RudderOrder> before;
   };
   std::vector<Segment> history_;
+  // Sample() / Held(): the order decided at t_s, and the rudder angle then; and the one before.
+  struct Hold {
+    bool valid = false;
+    double t_s = 0.0, rudder_rad = 0.0, order_rad = 0.0;
+  };
+  Hold hold_, previous_;
   std::vector<std::unique_ptr<RudderOrder>> spare_;  // copies no longer in the history
   double initial_rudder_rad_ = 0.0;
 };
