@@ -82,6 +82,31 @@ TEST_CASE("Mariner 20 deg turn: RK4 at 0.1 s and 0.2 s and Cash-Karp agree", "[m
   Agree(ck, coarse, 0.005);
 }
 
+TEST_CASE("Mariner zig-zags: the overshoots do not depend on the step", "[mariner]") {
+  // The order is sampled once per step, and a reversal is dated to the interpolated heading
+  // check (Steering::Sample), so 0.2 s and 0.05 s agree far inside the 0.5 % of the turns.
+  Mariner m;
+  for (const char* study : {"zigzag10_starboard", "zigzag20_starboard"}) {
+    INFO(study);
+    std::vector<double> overshoots[2];
+    int i = 0;
+    for (const char* step : {"step=0.2s", "step=0.05s"}) {
+      const auto plan = m.Plan(study, {step});
+      auto run = m.Run(plan);
+      REQUIRE(run.result.ok());
+      man::ManoeuvreReport report;
+      std::string error;
+      REQUIRE(cli::ManoeuvreMetrics(plan, *m.v, run, "", &report, &error));
+      REQUIRE(report.zigzag);
+      overshoots[i++] = report.zigzag->overshoot_rad;
+    }
+    REQUIRE(overshoots[0].size() >= 3);
+    REQUIRE(overshoots[0].size() == overshoots[1].size());
+    for (size_t k = 0; k < overshoots[0].size(); ++k)
+      CHECK(std::fabs(overshoots[0][k] - overshoots[1][k]) < 0.01 * M_PI / 180);
+  }
+}
+
 TEST_CASE("Mariner 20 deg turn: the yaw rate is steady over the last 200 s of 1000 s", "[mariner]") {
   Mariner m;
   auto run = m.Run(m.Plan("turn20_starboard"));

@@ -151,18 +151,31 @@ std::unique_ptr<ZigZag> ZigZag::Create(const Options& options, double rudder_lim
 }
 
 double ZigZag::Command(double t_s, double psi_rad, double) {
+  switch_time_s_ = std::numeric_limits<double>::quiet_NaN();
   if (!executed_) {
     if (t_s < options_.t_execute_s) return options_.approach_rudder_rad;
     executed_ = true;
     heading_.Start(psi_rad);
+    previous_t_s_ = t_s;
+    previous_change_rad_ = 0.0;
   }
   const double change = heading_.Update(psi_rad);
   // The check is passed when the heading has gone psi towards the side the rudder turns the
-  // ship; sampled once per step, the reversal is late by at most one step.
-  if (TurnSign(side_) * change >= options_.heading_check_rad) {
+  // ship. Seen at this call, it was passed in between: the crossing of the check angle by the
+  // heading, interpolated linearly, dates the reversal (switch_time_s).
+  const double sign = TurnSign(side_);
+  if (sign * change >= options_.heading_check_rad) {
     check_times_s_.push_back(t_s);
+    const double before = sign * previous_change_rad_, now = sign * change;
+    double crossing = t_s;
+    if (t_s > previous_t_s_ && now > before && before < options_.heading_check_rad)
+      crossing = previous_t_s_ +
+                 (t_s - previous_t_s_) * (options_.heading_check_rad - before) / (now - before);
+    switch_time_s_ = crossing;
     side_ = Opposite(side_);
   }
+  previous_t_s_ = t_s;
+  previous_change_rad_ = change;
   return RudderSign(side_) * options_.rudder_angle_rad;
 }
 

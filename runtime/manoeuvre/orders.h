@@ -10,6 +10,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -118,9 +119,10 @@ class ZigZag : public RudderOrder {
     *this = static_cast<const ZigZag&>(copy);
   }
 
-  // Times of the heading checks (rudder reversals) so far, s.
+  // Times of the calls that saw the heading checks (rudder reversals) so far, s.
   const std::vector<double>& check_times_s() const { return check_times_s_; }
   Side current_side() const { return side_; }
+  double switch_time_s() const override { return switch_time_s_; }
 
  private:
   Options options_;
@@ -128,6 +130,9 @@ class ZigZag : public RudderOrder {
   Side side_;
   HeadingChange heading_;
   std::vector<double> check_times_s_;
+  // The previous call (time, heading change), for the interpolated time of a check.
+  double previous_t_s_ = 0.0, previous_change_rad_ = 0.0;
+  double switch_time_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // PullOut: the pull-out test (Bech): steady turn on a given rudder, then rudder to zero; the

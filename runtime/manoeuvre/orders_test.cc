@@ -202,6 +202,30 @@ TEST_CASE("steering called at any time reads the rudder off its order history", 
   CHECK(RadToDeg(steering->Evaluate(31.0, 0.0, 0.0).rate_rad_s) == 0.0);
 }
 
+TEST_CASE("a sampled zig-zag dates its reversal to the interpolated heading check", "[orders]") {
+  std::string error;
+  Rudder::Options rudder;
+  rudder.angle_limit_rad = DegToRad(35.0);
+  rudder.rate_limit_rad_s = DegToRad(2.0);
+  rudder.time_constant_s = 0.0;  // an ideal servo at the rate limit: angles by hand
+  ZigZag::Options o;
+  o.rudder_angle_rad = DegToRad(20.0);
+  o.heading_check_rad = DegToRad(10.0);
+  auto steering = Steering::Create(ZigZag::Create(o, kLimit, &error), rudder, &error);
+  REQUIRE(steering);
+  // Starboard rudder turns the bow to starboard (psi decreasing). The check at -10 deg is
+  // crossed half-way between the samples at 1 s (-9 deg) and 2 s (-11 deg).
+  steering->Sample(0.0, 0.0, 0.0);
+  steering->Sample(1.0, DegToRad(-9.0), 0.0);
+  CHECK(RadToDeg(steering->Held(1.0)) == Approx(2.0));
+  steering->Sample(2.0, DegToRad(-11.0), 0.0);
+  // 3 deg at 1.5 s, then 0.5 s back towards port: 2 deg (not the 4 deg of a reversal at 2 s).
+  CHECK(RadToDeg(steering->Held(2.0)) == Approx(2.0));
+  CHECK(RadToDeg(steering->Held(3.0)) == Approx(0.0).margin(1e-12));
+  CHECK(RadToDeg(steering->Held(1.5)) == Approx(3.0));  // the step already taken stands
+  CHECK(steering->order().switch_time_s() == Approx(1.5));
+}
+
 TEST_CASE("a zig-zag steered at every stage matches one steered once per step", "[orders]") {
   std::string error;
   Rudder::Options rudder;

@@ -9,6 +9,7 @@
 // not stand. Called directly at an earlier time than before, an order integrates nothing.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -31,6 +32,12 @@ class RudderOrder {
   // One line for a log: what the order is doing and why, e.g.
   // "zig-zag 20/20: 2 heading checks passed, rudder 20 deg to port".
   virtual std::string status() const = 0;
+
+  // When the last Command() changed the order because a condition was met somewhere since the
+  // call before (a heading check passed between two samples), the time it was met, estimated
+  // by interpolation between the two calls; NaN otherwise. Steering::Sample dates the servo's
+  // response from there, so that a reversal is not late by up to a step.
+  virtual double switch_time_s() const { return std::numeric_limits<double>::quiet_NaN(); }
 
   // A copy with the same state, and the way back to it, for rolling back after a rejected step.
   // Restore() is given only copies made by this object's Clone().

@@ -18,10 +18,19 @@ RudderResponse Steering::Update(double t_s, double psi_rad, double r_rad_s, doub
 }
 
 void Steering::Sample(double t_s, double psi_rad, double r_rad_s) {
-  const double rudder = Held(t_s);
+  double rudder = Held(t_s);
   // A sample at the time of the last one decides again (the hold it replaces lasted no time).
   if (hold_.valid && t_s > hold_.t_s) previous_ = hold_;
+  const Hold last = hold_;
   Update(t_s, psi_rad, r_rad_s, rudder);
+  // A decision the order dates between the samples (a zig-zag's heading check) has been in
+  // force since then: the servo is where it would be had it followed the new order from that
+  // moment, not a whole step late. The motion of the step just taken is not redone.
+  const double since = order_->switch_time_s();
+  if (last.valid && since > last.t_s && since < t_s) {
+    const double at_switch = rudder_.Advance(last.rudder_rad, last.order_rad, since - last.t_s);
+    rudder = rudder_.Advance(at_switch, last_order_rad_, t_s - since);
+  }
   hold_ = {true, t_s, rudder, last_order_rad_};
 }
 
