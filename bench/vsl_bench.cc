@@ -242,9 +242,9 @@ int RuntimeOverhead() {
 }
 
 int MarinerTurn() {
-  // 4. A 1000 s Mariner turning circle, RK4 at 0.1 s: VSL (compiled model, ARKODE, the
-  //    runtime's equations of motion and rudder order) against the same model and RK4 written
-  //    by hand in C++.
+  // 4. A 1000 s Mariner turning circle, RK4 at 0.1 s: VSL (compiled model, the runtime's
+  //    equations of motion, steering and fixed-step Runge-Kutta loop) against the same model
+  //    and RK4 written by hand in C++; and VSL with ARKODE taking the fixed steps.
   {
     auto cc = Make();
     if (!cc->Load({std::string(VSL_SOURCE_DIR) + "/models/mariner.vsl"})) return 1;
@@ -254,8 +254,10 @@ int MarinerTurn() {
     if (!lv || !vsl::cli::PlanInstationary(*sd, *lv, {}, &plan, cc->diagnostics())) return 1;
     plan.simulation.step = 0.1;
     plan.approach.clear();  // both start straight at U0 with the rudder amidships
-    std::vector<double> vsl_ms, hand_ms;
-    vsl::cli::InstationaryRun run;
+    vsl::cli::InstationaryPlan arkode_plan = plan;
+    arkode_plan.simulation.fixed_step_engine = vsl::rt::FixedStepEngine::kArkode;
+    std::vector<double> vsl_ms, arkode_ms, hand_ms;
+    vsl::cli::InstationaryRun run, arkode_run;
     vsl::bench::MarinerRun hand;
     for (int rep = 0; rep < 21; ++rep) {
       auto t0 = Clock::now();
@@ -263,20 +265,25 @@ int MarinerTurn() {
       auto t1 = Clock::now();
       hand = vsl::bench::HandWrittenMarinerTurn(-20 * M_PI / 180, 0.1, 1000);  // MSS sign: -delta
       auto t2 = Clock::now();
+      arkode_run = vsl::cli::RunInstationary(arkode_plan, *lv, cc->program(), cc->diagnostics());
+      auto t3 = Clock::now();
       vsl_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       hand_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+      arkode_ms.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
     }
-    if (!run.ok || !run.result.ok()) return 1;
+    if (!run.ok || !run.result.ok() || !arkode_run.ok || !arkode_run.result.ok()) return 1;
     const auto& last = run.samples.back();
     std::cout << "\nMariner 20 deg turning circle, 1000 s, RK4 0.1 s (median of 21)\n";
-    std::cout << fmt::format("  {:<28} {:>9.2f} ms  {:>6.2f}x\n", "hand-written C++ + RK4", Median(hand_ms), 1.0);
-    std::cout << fmt::format("  {:<28} {:>9.2f} ms  {:>6.2f}x   (target: within 1.5x)\n", "VSL (JIT + ARKODE)",
-                             Median(vsl_ms), Median(vsl_ms) / Median(hand_ms));
+    std::cout << fmt::format("  {:<34} {:>9.2f} ms  {:>6.2f}x\n", "hand-written C++ + RK4", Median(hand_ms), 1.0);
+    std::cout << fmt::format("  {:<34} {:>9.2f} ms  {:>6.2f}x   (target: within 1.5x)\n",
+                             "VSL (JIT + runtime RK4 loop)", Median(vsl_ms), Median(vsl_ms) / Median(hand_ms));
+    std::cout << fmt::format("  {:<34} {:>9.2f} ms  {:>6.2f}x\n", "VSL (JIT + ARKODE ERKStep)",
+                             Median(arkode_ms), Median(arkode_ms) / Median(hand_ms));
     std::cout << fmt::format("  same answer: final position ({:.1f}, {:.1f}) m against ({:.1f}, {:.1f}) m by hand\n",
                              last.x_m, last.y_m, hand.x_m, -hand.y_m);
     double vsl_process = ProcessMs(std::string(VSL_BINARY) + " simulate " + VSL_SOURCE_DIR +
                                    "/models/mariner.vsl --study turn20_starboard --set step=0.1s -o /dev/null");
-    std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "whole process vsl simulate", vsl_process);
+    std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "whole process vsl simulate", vsl_process);
   }
 
   return 0;
