@@ -32,6 +32,15 @@ std::vector<std::string> AllVslFiles() {
   return out;
 }
 
+// Writes a source file into a fresh folder under the system's temporary directory.
+fs::path WriteSource(const std::string& folder, const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / folder;
+  fs::create_directories(dir);
+  const fs::path file = dir / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
 }  // namespace
 
 TEST_CASE("JIT equals interpreter and the Jacobian equals central differences", "[jit]") {
@@ -65,16 +74,11 @@ TEST_CASE("JIT equals interpreter and the Jacobian equals central differences", 
 TEST_CASE("a runtime function is called with its partials", "[jit]") {
   // f(a, b) = a^2 b with partials (2ab, a^2), provided by the test as the runtime would.
   auto c = Make();
-  fs::path dir = fs::temp_directory_path() / "vsl_extern_test";
-  fs::create_directories(dir);
-  fs::path file = dir / "extern.vsl";
-  {
-    std::ofstream out(file);
-    out << "extern area_of(a: m, b: m): m^3;\n"
-           "module M { state z: m; state phi: rad; param k: N/m^3 = 2 N/m^3;\n"
-           "  force in A = [0 N, 0 N, k * area_of(z, phi * 1 m)]; }\n"
-           "vessel V { use M; }\n";
-  }
+  const fs::path file = WriteSource("vsl_extern_test", "extern.vsl",
+                                    "extern area_of(a: m, b: m): m^3;\n"
+                                    "module M { state z: m; state phi: rad; param k: N/m^3 = 2 N/m^3;\n"
+                                    "  force in A = [0 N, 0 N, k * area_of(z, phi * 1 m)]; }\n"
+                                    "vessel V { use M; }\n");
   REQUIRE(c->Load({file.string()}));
   static int calls = 0;
   vsl::ExternBinding b;
@@ -109,15 +113,10 @@ TEST_CASE("a runtime function is called with its partials", "[jit]") {
 TEST_CASE("hypot keeps libm's range: no overflow, no underflow, infinities win over NaN", "[jit]") {
   // The JIT takes sqrt(u^2 + v^2) in the ordinary range and calls libm outside it.
   auto c = Make();
-  fs::path dir = fs::temp_directory_path() / "vsl_hypot_test";
-  fs::create_directories(dir);
-  fs::path file = dir / "hypot.vsl";
-  {
-    std::ofstream out(file);
-    out << "module H { state u: m/s; state v: m/s;\n"
-           "  force in A = [hypot(u, v) * 1 N*s/m, 0 N, 0 N]; }\n"
-           "vessel V { use H; }\n";
-  }
+  const fs::path file = WriteSource("vsl_hypot_test", "hypot.vsl",
+                                    "module H { state u: m/s; state v: m/s;\n"
+                                    "  force in A = [hypot(u, v) * 1 N*s/m, 0 N, 0 N]; }\n"
+                                    "vessel V { use H; }\n");
   REQUIRE(c->Load({file.string()}));
   vsl::VesselOptions o;
   auto v = vsl::CompiledVessel::Build(*c, "V", o);
