@@ -189,7 +189,9 @@ void AddHydrostaticsCommand(CLI::App& app, int* status) {
         return;
       }
       table = gz->ToTable();
-      svg = hydro::GzCurveSvg(*gz);
+      auto plot = hydro::GzCurveSvg(*gz);
+      if (!plot.ok()) return PrintError(plot.message());
+      svg = *plot;
       std::cerr << "GM_T " << gz->gm_t_m << " m; max GZ " << gz->max_gz_m << " m at " << gz->angle_of_max_gz_deg << " deg";
       if (gz->has_vanishing_angle) std::cerr << "; vanishing stability at " << gz->angle_of_vanishing_stability_deg << " deg";
       if (gz->has_deck_immersion) std::cerr << "; deck edge immerses at " << gz->deck_immersion_angle_deg << " deg";

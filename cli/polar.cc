@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fmt/core.h"
+#include "runtime/plot/svg_plot.h"
 
 namespace vsl::cli {
 
@@ -124,10 +125,7 @@ std::string Polar::Svg(const std::string& title) const {
   auto X = [&](double v, double a) { return cx + R * v / rmax * std::sin(a * M_PI / 180); };
   auto Y = [&](double v, double a) { return cy - R * v / rmax * std::cos(a * M_PI / 180); };
   std::ostringstream s;
-  s << fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" font-family="sans-serif" font-size="12">)",
-                   W, H, W, H)
-    << "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\">{}</text>\n", cx, title);
+  s << fmt::format("<text x=\"{}\" y=\"24\" font-size=\"15\">{}</text>\n", cx, plot::SvgEscape(title));
   for (double r = ring; r <= rmax + 1e-9; r += ring) {
     s << fmt::format("<path d=\"M {:.1f} {:.1f} A {:.1f} {:.1f} 0 0 1 {:.1f} {:.1f}\" fill=\"none\" stroke=\"#ccc\"/>\n",
                      cx, cy - R * r / rmax, R * r / rmax, R * r / rmax, cx, cy + R * r / rmax);
@@ -138,9 +136,8 @@ std::string Polar::Svg(const std::string& title) const {
     s << fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#666\">{} deg</text>\n", X(rmax * 1.06, a) - 10,
                      Y(rmax * 1.06, a) + 4, a);
   }
-  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   for (size_t i = 0; i < tws.size(); ++i) {
-    const char* c = colours[i % 8];
+    const char* c = plot::PaletteColor(i);  // the colours of the line plots
     std::string path;
     for (size_t j = 0; j < twa.size(); ++j) {
       double v = vs_kn[j][i];
@@ -160,8 +157,7 @@ std::string Polar::Svg(const std::string& title) const {
     s << fmt::format("<text x=\"{}\" y=\"{}\">TWS {:g} m/s</text>\n", W - 118, 54 + 18 * i, tws[i]);
   }
   s << fmt::format("<text x=\"{}\" y=\"{}\" fill=\"#666\">dots: best VMG upwind and downwind</text>\n", W - 300, H - 20);
-  s << "</svg>\n";
-  return s.str();
+  return plot::SvgDocument(W, H, s.str());
 }
 
 }  // namespace vsl::cli

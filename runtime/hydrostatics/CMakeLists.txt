@@ -1,5 +1,5 @@
 # Hydrostatics engine: hull offsets, inclined-waterplane integrals, floating position, GZ,
-# curves of form and their writers. See README.md.
+# curves of form and their CSV/JSON writers and plots (drawn by vsl_plot). See README.md.
 add_library(vsl_hydrostatics STATIC
   offsets.cc
   quadrature.cc
@@ -12,10 +12,9 @@ add_library(vsl_hydrostatics STATIC
   gz_curve.cc
   curves_of_form.cc
   table.cc
-  svg_plot.cc
 )
 target_include_directories(vsl_hydrostatics PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsl_hydrostatics PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(vsl_hydrostatics PUBLIC Eigen3::Eigen fmt::fmt PRIVATE vsl_plot)
 target_compile_options(vsl_hydrostatics PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(hydrostatics_tests
@@ -30,7 +29,6 @@ add_executable(hydrostatics_tests
   floating_test.cc
   gz_curve_test.cc
   curves_of_form_test.cc
-  svg_plot_test.cc
   yacht_test.cc
 )
 target_link_libraries(hydrostatics_tests PRIVATE vsl_hydrostatics Catch2::Catch2WithMain)

@@ -2,10 +2,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "runtime/hydrostatics/svg_plot.h"
+#include "runtime/plot/svg_plot.h"
 
 namespace vsl::hydro {
 namespace {
@@ -159,35 +160,60 @@ std::string CurvesOfFormSvg(const Table& table, const std::vector<std::string>& 
     for (const auto& k : cases) seen = seen || (k == c);
     if (!seen) cases.push_back(c);
   }
-  const int cols = 3;
-  const int rows = (static_cast<int>(q.size()) + cols - 1) / cols;
+  const std::size_t cols = 3;
+  const std::size_t rows = (q.size() + cols - 1) / cols;
   const double pw = 330, ph = 240, header = 36;
-  std::string body = fmt::format("<text x=\"{:.0f}\" y=\"24\" text-anchor=\"middle\" "
-                                 "font-family=\"sans-serif\" font-size=\"16\" "
-                                 "font-weight=\"bold\">{}</text>\n",
-                                 pw * cols / 2, SvgEscape(title));
+  std::vector<plot::SvgPlot> panels;
   for (size_t i = 0; i < q.size(); ++i) {
-    std::vector<PlotSeries> series;
-    for (const auto& c : cases) {
-      PlotSeries s;
-      s.label = fmt::format("heel {:g}, trim {:g}", c.first, c.second);
-      for (size_t r = 0; r < table.rows.size(); ++r) {
-        if (table.At(r, "heel_deg") != c.first || table.At(r, "trim_deg") != c.second) continue;
-        s.x.push_back(table.At(r, "draft_m"));
-        s.y.push_back(table.At(r, q[i]));
-      }
-      series.push_back(std::move(s));
-    }
-    PlotOptions o;
+    plot::SvgPlot::Options o;
     o.title = AxisLabel(q[i]);
     o.x_label = AxisLabel("draft_m");
     o.y_label = AxisLabel(q[i]);
     o.width_px = pw;
     o.height_px = ph;
-    o.show_legend = i == 0;
-    body += PlotPanel(series, o, pw * (i % cols), header + ph * (i / cols));
+    o.legend = i == 0 && cases.size() > 1;  // one legend serves the sheet
+    o.id = fmt::format("panel-{}", i);
+    plot::SvgPlot panel(o);
+    for (const auto& c : cases) {
+      plot::SvgPlot::Series s;
+      s.name = fmt::format("heel {:g}, trim {:g}", c.first, c.second);
+      for (size_t r = 0; r < table.rows.size(); ++r) {
+        if (table.At(r, "heel_deg") != c.first || table.At(r, "trim_deg") != c.second) continue;
+        s.x.push_back(table.At(r, "draft_m"));
+        s.y.push_back(table.At(r, q[i]));
+      }
+      panel.AddSeries(std::move(s));
+    }
+    panels.push_back(std::move(panel));
   }
-  return SvgDocument(pw * cols, header + ph * rows, body);
+  // A legend that finds no free corner goes to the right of its panel: the panel's column
+  // widens by as much, so that it covers none of the next column.
+  std::vector<double> column_left(cols + 1, 0.0);
+  {
+    std::vector<double> width(cols, pw);
+    for (size_t i = 0; i < panels.size(); ++i) {
+      std::string unused, error;
+      double used = pw;
+      if (panels[i].RenderGroup(0, 0, &unused, &used, &error)) {
+        width[i % cols] = std::max(width[i % cols], used);
+      }
+    }
+    for (size_t c = 0; c < cols; ++c) column_left[c + 1] = column_left[c] + width[c];
+  }
+  std::string body = fmt::format("<text x=\"{:.0f}\" y=\"24\" text-anchor=\"middle\" "
+                                 "font-size=\"16\" font-weight=\"bold\">{}</text>\n",
+                                 column_left[cols] / 2, plot::SvgEscape(title));
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const double left = column_left[i % cols], top = header + ph * (i / cols);
+    std::string error;
+    if (!panels[i].RenderGroup(left, top, &body, nullptr, &error)) {
+      // One quantity without values (e.g. a column the table lacks) leaves a note in its cell
+      // and the rest of the sheet whole.
+      body += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" fill=\"#555555\">{}</text>\n",
+                          left + 16, top + ph / 2, plot::SvgEscape(error));
+    }
+  }
+  return plot::SvgDocument(column_left[cols], header + ph * rows, body);
 }
 
 }  // namespace vsl::hydro

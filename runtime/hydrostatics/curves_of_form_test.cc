@@ -51,6 +51,10 @@ TEST_CASE("curves of form: rows over draught, heel and trim with unit-carrying k
   CHECK(svg.find("KM_T (m)") != std::string::npos);
   CHECK(svg.find("draught (m)") != std::string::npos);
   CHECK(svg.find("heel 10, trim 0.5") != std::string::npos);  // legend
+  // A quantity the table lacks leaves a note in its cell; the other panels are drawn.
+  const std::string partial = CurvesOfFormSvg(*t, {"kb_m", "no_such_column"});
+  CHECK(partial.find("KB (m)") != std::string::npos);
+  CHECK(partial.find("no finite data point") != std::string::npos);
 }
 
 TEST_CASE("curves of form: options are checked") {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "runtime/hydrostatics/svg_plot.h"
+#include "runtime/plot/svg_plot.h"
 
 namespace vsl::hydro {
 namespace {
@@ -181,18 +181,8 @@ Result<GzCurve> ComputeGzCurve(const Hull& hull, const MassProperties& mass,
   return curve;
 }
 
-std::string GzCurveSvg(const GzCurve& curve, const std::string& title) {
-  PlotSeries gz{"GZ", {}, {}};
-  for (const GzPoint& p : curve.points) {
-    gz.x.push_back(p.heel_deg);
-    gz.y.push_back(p.gz_m);
-  }
-  std::vector<PlotSeries> series = {gz};
-  // The initial slope of the curve is GM per radian: drawn to one radian (57.3 deg) as usual.
-  if (std::isfinite(curve.gm_t_m) && curve.gm_t_m > 0.0) {
-    series.push_back({"GM tangent", {0.0, 180.0 / M_PI}, {0.0, curve.gm_t_m}});
-  }
-  PlotOptions o;
+Result<std::string> GzCurveSvg(const GzCurve& curve, const std::string& title) {
+  plot::SvgPlot::Options o;
   o.title = title;
   o.x_label = "heel (deg)";
   o.y_label = "GZ (m)";
@@ -210,7 +200,27 @@ std::string GzCurveSvg(const GzCurve& curve, const std::string& title) {
     o.markers.push_back({curve.deck_immersion_angle_deg,
                          fmt::format("deck edge {:.1f} deg", curve.deck_immersion_angle_deg)});
   }
-  return RenderLinePlotSvg(series, o);
+  // The initial slope of the curve is GM per radian: drawn to one radian (57.3 deg) as usual.
+  const bool tangent = std::isfinite(curve.gm_t_m) && curve.gm_t_m > 0.0;
+  o.legend = tangent;  // a lone GZ curve needs no legend
+  plot::SvgPlot plot(o);
+  plot::SvgPlot::Series gz;
+  gz.name = "GZ";
+  for (const GzPoint& p : curve.points) {
+    gz.x.push_back(p.heel_deg);
+    gz.y.push_back(p.gz_m);
+  }
+  plot.AddSeries(std::move(gz));
+  if (tangent) {
+    plot::SvgPlot::Series gm;
+    gm.name = "GM tangent";
+    gm.x = {0.0, 180.0 / M_PI};
+    gm.y = {0.0, curve.gm_t_m};
+    plot.AddSeries(std::move(gm));
+  }
+  std::string svg, error;
+  if (!plot.Render(&svg, &error)) return Status::Error(error);
+  return svg;
 }
 
 }  // namespace vsl::hydro

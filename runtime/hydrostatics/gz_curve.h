@@ -51,7 +51,8 @@ struct GzCurve {
 Result<GzCurve> ComputeGzCurve(const Hull& hull, const MassProperties& mass,
                                const GzCurveOptions& options = {});
 
-// GZ against heel with the GM tangent and the characteristic angles marked.
-std::string GzCurveSvg(const GzCurve& curve, const std::string& title = "Righting arm GZ");
+// GZ against heel with the GM tangent and the characteristic angles marked, as an SVG
+// document; fails only when the curve has no finite point.
+Result<std::string> GzCurveSvg(const GzCurve& curve, const std::string& title = "Righting arm GZ");
 
 }  // namespace vsl::hydro

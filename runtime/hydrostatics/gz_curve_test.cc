@@ -35,7 +35,9 @@ TEST_CASE("GZ curve: Wigley hull, table and SVG") {
   CHECK(t.Column("gz_m") == 1);
   CHECK(t.rows.size() == 19);
   CHECK(t.At(3, "heel_deg") == 15.0);
-  const std::string svg = GzCurveSvg(*c);
+  const Result<std::string> plot = GzCurveSvg(*c);
+  REQUIRE(plot.ok());
+  const std::string& svg = *plot;
   CHECK(svg.rfind("<?xml", 0) == 0);
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(svg.find("heel (deg)") != std::string::npos);

@@ -1,5 +1,6 @@
 # Rudder orders (fixed, turning circle, zig-zag, pull-out, PID autopilot, tack), the rudder
-# servo, IMO MSC.137(76) / MSC/Circ.1053 manoeuvring metrics and a small SVG plot writer.
+# servo, IMO MSC.137(76) / MSC/Circ.1053 manoeuvring metrics and the standard plots of a
+# manoeuvre (drawn by vsl_plot).
 # Pure C++: the time integrator calls the orders through Steering, and hands its samples to
 # the metrics.
 add_library(vsl_manoeuvre STATIC
@@ -11,24 +12,23 @@ add_library(vsl_manoeuvre STATIC
   orders.cc
   rudder.cc
   steering.cc
-  svg_plot.cc
   time_series.cc
   turning_metrics.cc
   zigzag_metrics.cc
 )
 target_include_directories(vsl_manoeuvre PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vsl_manoeuvre PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(vsl_manoeuvre PUBLIC vsl_plot fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(vsl_manoeuvre PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(manoeuvre_tests
   autopilot_test.cc
   circle_fit_test.cc
   compliance_test.cc
+  manoeuvre_plots_test.cc
   manoeuvre_tests_main.cc
   metrics_test.cc
   orders_test.cc
   rudder_test.cc
-  svg_plot_test.cc
   turning_metrics_test.cc
   zigzag_metrics_test.cc
 )

@@ -4,6 +4,8 @@
 
 namespace vsl::rt::manoeuvre {
 
+using plot::SvgPlot;
+
 SvgPlot TrackPlot(const std::vector<NamedRun>& runs, const std::string& title,
                   double y_unit_to_x_unit) {
   SvgPlot::Options options;

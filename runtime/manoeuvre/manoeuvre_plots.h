@@ -1,6 +1,6 @@
-// The standard pictures of a manoeuvre, built on SvgPlot: the track in earth coordinates, the
-// yaw rate against time (the seed's Figs. 7-9), and the zig-zag's heading change and rudder
-// angle against time.
+// The standard pictures of a manoeuvre, built on plot::SvgPlot (runtime/plot/svg_plot.h): the
+// track in earth coordinates, the yaw rate against time (the seed's Figs. 7-9), and the
+// zig-zag's heading change and rudder angle against time.
 //
 // The track is drawn seen from above, x_E to the right and y_E (to port) up, so a turn to port
 // runs counter-clockwise on the page as at sea (sign_convention.h). Angles are drawn in degrees.
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "runtime/manoeuvre/svg_plot.h"
 #include "runtime/manoeuvre/time_series.h"
+#include "runtime/plot/svg_plot.h"
 
 namespace vsl::rt::manoeuvre {
 
@@ -21,10 +21,10 @@ struct NamedRun {
 };
 
 // y_unit_to_x_unit: 1 for equal axes (turning circles); 2.5 for the seed's zig-zag track.
-SvgPlot TrackPlot(const std::vector<NamedRun>& runs, const std::string& title,
-                  double y_unit_to_x_unit = 1.0);
-SvgPlot YawRatePlot(const std::vector<NamedRun>& runs, const std::string& title);
+plot::SvgPlot TrackPlot(const std::vector<NamedRun>& runs, const std::string& title,
+                        double y_unit_to_x_unit = 1.0);
+plot::SvgPlot YawRatePlot(const std::vector<NamedRun>& runs, const std::string& title);
 // Heading change from the first sample's heading, and the rudder angle, both in deg.
-SvgPlot ZigZagPlot(const NamedRun& run, const std::string& title);
+plot::SvgPlot ZigZagPlot(const NamedRun& run, const std::string& title);
 
 }  // namespace vsl::rt::manoeuvre
