@@ -205,7 +205,15 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
       for (size_t i = 0; i < laws.size(); ++i) laws[i]->Run(law_inputs.data(), nullptr, &in[plan.laws[i].slot]);
     }
   };
-  run.result = rt::Simulate(mp, plan.simulation);
+  rt::SimulationOptions simulation = plan.simulation;
+  // The rudder order is decided once per step (a zero-order hold), so an adaptive run that
+  // follows one must not step longer than the steering gear takes to move about a degree:
+  // Mariner zig-zags with 1 s steps miss the overshoots by 0.05 deg, with 0.5 s by 0.003 deg.
+  // A study's max_step overrides this.
+  if (simulation.adaptive && steering && simulation.max_step == 0.0 &&
+      std::isfinite(plan.rudder_rate) && plan.rudder_rate > 0.0)
+    simulation.max_step = (M_PI / 180.0) / plan.rudder_rate;
+  run.result = rt::Simulate(mp, simulation);
   if (run.result.status == rt::SimulationStatus::kInvalidInput) {
     run.message = run.result.message;
     return run;

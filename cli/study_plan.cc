@@ -355,7 +355,7 @@ bool PlanStationary(const StudyDesc& s, const LoadedVessel& v, const StudyOverri
 
 bool PlanInstationary(const StudyDesc& s, const LoadedVessel& v, const StudyOverrides& o, InstationaryPlan* plan,
                       Diagnostics& d) {
-  static const std::set<std::string> kOptions = {"mode", "moving", "integrator", "step", "rtol", "atol",
+  static const std::set<std::string> kOptions = {"mode", "moving", "integrator", "step", "max_step", "rtol", "atol",
                                                  "duration", "sample", "rudder_order", "rudder_input",
                                                  "rudder_limit", "rudder_rate", "rudder_time_constant",
                                                  "approach", "realtime"};
@@ -442,6 +442,8 @@ bool PlanInstationary(const StudyDesc& s, const LoadedVessel& v, const StudyOver
         }
       } else if (it.target == "step") {
         has_step = r.Number(val, T, "step", &sim.step);
+      } else if (it.target == "max_step") {
+        r.Number(val, T, "max_step", &sim.max_step);
       } else if (it.target == "rtol") {
         adaptive_tol = r.Number(val, one, "rtol", &sim.rtol);
       } else if (it.target == "atol") {

@@ -104,6 +104,23 @@ TEST_CASE("Mariner zig-zags: the overshoots do not depend on the step", "[marine
     REQUIRE(overshoots[0].size() == overshoots[1].size());
     for (size_t k = 0; k < overshoots[0].size(); ++k)
       CHECK(std::fabs(overshoots[0][k] - overshoots[1][k]) < 0.01 * M_PI / 180);
+    // Adaptive Cash-Karp at a loose tolerance: its steps are held to what the steering gear
+    // moves in about a degree (0.2 s here), else they grow to seconds and the reversals
+    // come late (at rtol 1e-5 the first overshoot was 1.1 deg too large).
+    auto plan = m.Plan(study);
+    plan.simulation.method = rt::IntegrationMethod::kCashKarp45;
+    plan.simulation.adaptive = true;
+    plan.simulation.rtol = plan.simulation.atol = 1e-5;
+    CHECK(plan.simulation.max_step == 0.0);  // the study sets none; the run derives it
+    auto run = m.Run(plan);
+    REQUIRE(run.result.ok());
+    man::ManoeuvreReport report;
+    std::string error;
+    REQUIRE(cli::ManoeuvreMetrics(plan, *m.v, run, "", &report, &error));
+    REQUIRE(report.zigzag);
+    REQUIRE(report.zigzag->overshoot_rad.size() == overshoots[1].size());
+    for (size_t k = 0; k < overshoots[1].size(); ++k)
+      CHECK(std::fabs(report.zigzag->overshoot_rad[k] - overshoots[1][k]) < 0.01 * M_PI / 180);
   }
 }
 

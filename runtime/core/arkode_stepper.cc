@@ -107,6 +107,9 @@ class ArkodeStepper : public Stepper {
       if (options_.step > 0.0 &&
           !Call("ERKStepSetInitStep", ERKStepSetInitStep(mem, options_.step), error))
         return false;
+      if (options_.max_step > 0.0 &&
+          !Call("ERKStepSetMaxStep", ERKStepSetMaxStep(mem, options_.max_step), error))
+        return false;
       // An adaptive run takes its samples from the dense output and is stopped only at the
       // end: with SUNDIALS 6.4, stopping it at every sample measurably degrades its global
       // error (up to 4 x rtol in the damped-oscillator test, against 1 x rtol without).

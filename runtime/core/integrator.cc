@@ -98,6 +98,10 @@ bool SimulationOptions::IsValid(std::string* error) const {
         step, sample_interval));
   if (sample_interval > duration * (1.0 + 1e-12))
     return fail("The sampling interval is longer than the duration; there would be no sample.");
+  if (!(max_step >= 0.0) || !std::isfinite(max_step))
+    return fail(fmt::format(
+        "The longest step must be a positive number of seconds, or 0 for no limit; it is {}.",
+        max_step));
   if (max_steps_per_sample < 1)
     return fail("The maximum number of steps per sample interval must be at least 1.");
   const double lim[] = {limits.track, limits.heave, limits.heel_pitch,

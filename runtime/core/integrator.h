@@ -59,6 +59,9 @@ struct SimulationOptions {
   double duration = 10.0;    // s; rounded down to a whole number of sample intervals
   double sample_interval = 0.1;      // s
   long max_steps_per_sample = 100000;  // internal steps between two samples
+  // Adaptive: the longest step ARKODE may take, s (0 = no limit). A sampled control decides
+  // once per step, so its decisions are only as timely as the steps are short.
+  double max_step = 0.0;
   FixedStepEngine fixed_step_engine = FixedStepEngine::kRuntime;
   StateLimits limits;
 

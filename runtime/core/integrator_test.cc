@@ -338,6 +338,10 @@ TEST_CASE("Invalid runs are refused with a sentence", "[integrator]") {
   o.rtol = 0.0;
   CHECK_FALSE(o.IsValid(&error));
   CHECK_THAT(error, Catch::Contains("relative tolerance"));
+  o.rtol = 1e-6;
+  o.max_step = -0.1;
+  CHECK_FALSE(o.IsValid(&error));
+  CHECK_THAT(error, Catch::Contains("longest step"));
 
   QuadraticAddedMassModel bad;
   MotionProblem p;
