@@ -42,12 +42,23 @@ struct Mariner {
     REQUIRE(run.ok);
     return run;
   }
-  man::TurningCircleMetrics Turn(const cli::InstationaryPlan& plan) {
+  // Runs the plan to completion and measures the manoeuvre.
+  man::ManoeuvreReport Report(const cli::InstationaryPlan& plan) {
     auto run = Run(plan);
     REQUIRE(run.result.ok());
     man::ManoeuvreReport report;
     std::string error;
     REQUIRE(cli::ManoeuvreMetrics(plan, *v, run, "", &report, &error));
+    return report;
+  }
+  // The zig-zag's overshoots, rad.
+  std::vector<double> Overshoots(const cli::InstationaryPlan& plan) {
+    const auto report = Report(plan);
+    REQUIRE(report.zigzag);
+    return report.zigzag->overshoot_rad;
+  }
+  man::TurningCircleMetrics Turn(const cli::InstationaryPlan& plan) {
+    const auto report = Report(plan);
     REQUIRE(report.turning_circle);
     return *report.turning_circle;
   }
@@ -86,24 +97,16 @@ TEST_CASE("Mariner zig-zags: the overshoots do not depend on the step", "[marine
   // The order is sampled once per step, and a reversal is dated to the interpolated heading
   // check (Steering::Sample), so 0.2 s and 0.05 s agree far inside the 0.5 % of the turns.
   Mariner m;
+  auto agree = [](const std::vector<double>& a, const std::vector<double>& b) {
+    REQUIRE(a.size() >= 3);
+    REQUIRE(a.size() == b.size());
+    for (size_t k = 0; k < a.size(); ++k) CHECK(std::fabs(a[k] - b[k]) < 0.01 * M_PI / 180);
+  };
   for (const char* study : {"zigzag10_starboard", "zigzag20_starboard"}) {
     INFO(study);
-    std::vector<double> overshoots[2];
-    int i = 0;
-    for (const char* step : {"step=0.2s", "step=0.05s"}) {
-      const auto plan = m.Plan(study, {step});
-      auto run = m.Run(plan);
-      REQUIRE(run.result.ok());
-      man::ManoeuvreReport report;
-      std::string error;
-      REQUIRE(cli::ManoeuvreMetrics(plan, *m.v, run, "", &report, &error));
-      REQUIRE(report.zigzag);
-      overshoots[i++] = report.zigzag->overshoot_rad;
-    }
-    REQUIRE(overshoots[0].size() >= 3);
-    REQUIRE(overshoots[0].size() == overshoots[1].size());
-    for (size_t k = 0; k < overshoots[0].size(); ++k)
-      CHECK(std::fabs(overshoots[0][k] - overshoots[1][k]) < 0.01 * M_PI / 180);
+    const std::vector<double> coarse = m.Overshoots(m.Plan(study, {"step=0.2s"}));
+    const std::vector<double> fine = m.Overshoots(m.Plan(study, {"step=0.05s"}));
+    agree(coarse, fine);
     // Adaptive Cash-Karp at a loose tolerance: its steps are held to what the steering gear
     // moves in about a degree (0.2 s here), else they grow to seconds and the reversals
     // come late (at rtol 1e-5 the first overshoot was 1.1 deg too large).
@@ -112,15 +115,7 @@ TEST_CASE("Mariner zig-zags: the overshoots do not depend on the step", "[marine
     plan.simulation.adaptive = true;
     plan.simulation.rtol = plan.simulation.atol = 1e-5;
     CHECK(plan.simulation.max_step == 0.0);  // the study sets none; the run derives it
-    auto run = m.Run(plan);
-    REQUIRE(run.result.ok());
-    man::ManoeuvreReport report;
-    std::string error;
-    REQUIRE(cli::ManoeuvreMetrics(plan, *m.v, run, "", &report, &error));
-    REQUIRE(report.zigzag);
-    REQUIRE(report.zigzag->overshoot_rad.size() == overshoots[1].size());
-    for (size_t k = 0; k < overshoots[1].size(); ++k)
-      CHECK(std::fabs(report.zigzag->overshoot_rad[k] - overshoots[1][k]) < 0.01 * M_PI / 180);
+    agree(m.Overshoots(plan), fine);
   }
 }
 
