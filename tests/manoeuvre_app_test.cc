@@ -107,6 +107,12 @@ TEST_CASE("Mariner zig-zags: the overshoots do not depend on the step", "[marine
     const std::vector<double> coarse = m.Overshoots(m.Plan(study, {"step=0.2s"}));
     const std::vector<double> fine = m.Overshoots(m.Plan(study, {"step=0.05s"}));
     agree(coarse, fine);
+    // ARKODE taking the same fixed steps samples the order at the same accepted steps.
+    auto arkode = m.Plan(study, {"step=0.2s"});
+    arkode.simulation.fixed_step_engine = rt::FixedStepEngine::kArkode;
+    const std::vector<double> by_arkode = m.Overshoots(arkode);
+    REQUIRE(by_arkode.size() == coarse.size());
+    for (size_t k = 0; k < coarse.size(); ++k) CHECK(by_arkode[k] == Approx(coarse[k]).epsilon(1e-9));
     // Adaptive Cash-Karp at a loose tolerance: its steps are held to what the steering gear
     // moves in about a degree (0.2 s here), else they grow to seconds and the reversals
     // come late (at rtol 1e-5 the first overshoot was 1.1 deg too large).
