@@ -212,7 +212,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
   // A study's max_step overrides this.
   if (simulation.adaptive && steering && simulation.max_step == 0.0 &&
       std::isfinite(plan.rudder_rate) && plan.rudder_rate > 0.0)
-    simulation.max_step = (M_PI / 180.0) / plan.rudder_rate;
+    simulation.max_step = man::DegToRad(1.0) / plan.rudder_rate;
   run.result = rt::Simulate(mp, simulation);
   if (run.result.status == rt::SimulationStatus::kInvalidInput) {
     run.message = run.result.message;

@@ -91,15 +91,11 @@ class ArkodeStepper : public Stepper {
               ERKStepSetErrHandlerFn(mem, &MessageSink::Handler, &sink_), error) ||
         !Call("ERKStepSetUserData", ERKStepSetUserData(mem, &data_), error))
       return false;
-    if (options_.method == IntegrationMethod::kRungeKutta4) {
-      ButcherTablePtr table = ClassicalRk4Table();
-      if (!table) return Fail(error, "ARKodeButcherTable_Create failed for the RK4 table.");
+    {
+      ButcherTablePtr table = TableFor(options_.method);
+      if (!table) return Fail(error, "Building the Butcher table of the integration method failed.");
       // ERKStep keeps its own copy of the table.
       if (!Call("ERKStepSetTable", ERKStepSetTable(mem, table.get()), error)) return false;
-    } else {
-      const auto id = options_.method == IntegrationMethod::kFehlberg45 ? ARKODE_FEHLBERG_6_4_5
-                                                                        : ARKODE_CASH_KARP_6_4_5;
-      if (!Call("ERKStepSetTableNum", ERKStepSetTableNum(mem, id), error)) return false;
     }
     if (options_.adaptive) {
       if (!Call("ERKStepWFtolerances", ERKStepWFtolerances(mem, &ErrorWeights), error))

@@ -3,6 +3,7 @@
 #include <arkode/arkode_butcher_erk.h>
 
 namespace vsl::rt::internal {
+namespace {
 
 ButcherTablePtr ClassicalRk4Table() {
   double c[4] = {0.0, 0.5, 0.5, 1.0};
@@ -13,6 +14,8 @@ ButcherTablePtr ClassicalRk4Table() {
   double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
   return ButcherTablePtr(ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr));
 }
+
+}  // namespace
 
 ButcherTablePtr TableFor(IntegrationMethod method) {
   switch (method) {

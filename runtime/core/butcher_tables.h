@@ -15,11 +15,8 @@ struct ButcherTableDeleter {
 };
 using ButcherTablePtr = std::unique_ptr<ARKodeButcherTableMem, ButcherTableDeleter>;
 
-// Classical RK4 (Kutta 1901): c = (0, 1/2, 1/2, 1), b = (1/6, 1/3, 1/3, 1/6). Null if out of
-// memory.
-ButcherTablePtr ClassicalRk4Table();
-
-// RK4 above, or ARKODE's ARKODE_FEHLBERG_6_4_5 / ARKODE_CASH_KARP_6_4_5. Null if out of memory.
+// Classical RK4 (Kutta 1901: c = (0, 1/2, 1/2, 1), b = (1/6, 1/3, 1/3, 1/6)), or ARKODE's
+// ARKODE_FEHLBERG_6_4_5 / ARKODE_CASH_KARP_6_4_5. Null if out of memory.
 ButcherTablePtr TableFor(IntegrationMethod method);
 
 }  // namespace vsl::rt::internal

@@ -20,7 +20,9 @@ const char* StateUnit(int k) {
   return units[k];
 }
 
-double Limit(const StateLimits& l, int k) {
+}  // namespace
+
+double StateLimit(const StateLimits& l, int k) {
   switch (k) {
     case kX: case kY: return l.track;
     case kZ: return l.heave;
@@ -31,19 +33,17 @@ double Limit(const StateLimits& l, int k) {
   }
 }
 
-}  // namespace
-
 std::string CheckState(double t, const double* y, const StateLimits& limits) {
   const auto& names = StateInputNames();
   for (int k = 0; k < 12; ++k) {
     if (!std::isfinite(y[k]))
       return fmt::format("At t = {:.6g} s the state {} became {} (not finite).", t, names[k],
                          y[k]);
-    if (std::abs(y[k]) > Limit(limits, k))
+    if (std::abs(y[k]) > StateLimit(limits, k))
       return fmt::format(
           "At t = {:.6g} s the state {} = {:.6g} {} exceeds the limit of {:.6g} {}: the motion "
           "runs away (unstable model, or wrong sign of a damping or restoring term).",
-          t, names[k], y[k], StateUnit(k), Limit(limits, k), StateUnit(k));
+          t, names[k], y[k], StateUnit(k), StateLimit(limits, k), StateUnit(k));
   }
   return {};
 }

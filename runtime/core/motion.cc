@@ -271,8 +271,8 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
       }
     }
   }
-  // Factored here once; with AddedMassUpdate::kOnce the inverse serves the whole run (a
-  // 3 x 3 product is a fraction of the substitutions).
+  // Factored here once; with AddedMassUpdate::kOnce the inverse serves the whole run (one
+  // product instead of the substitutions at every evaluation).
   if (!FactorFreeBlock()) {
     if (error)
       *error = "The mass matrix M + A restricted to the free degrees of freedom is singular at "

@@ -30,10 +30,7 @@ class RungeKuttaStepper : public Stepper {
     for (int i = 0; i < stages_; ++i)
       for (int j = 0; j < i; ++j) a_[static_cast<size_t>(i) * stages_ + j] = table->A[i][j];
     k_.assign(static_cast<size_t>(stages_) * kStates, 0.0);
-    const StateLimits& l = options_.limits;
-    const double limits[kStates] = {l.track, l.track, l.heave, l.heel_pitch, l.heel_pitch, l.yaw,
-                                    l.speed, l.speed, l.speed, l.rate,       l.rate,       l.rate};
-    for (int s = 0; s < kStates; ++s) limit_[s] = limits[s];
+    for (int s = 0; s < kStates; ++s) limit_[s] = StateLimit(options_.limits, s);
     t_ = t0;
     for (int s = 0; s < kStates; ++s) y_[s] = y0[s];
     return true;

@@ -31,6 +31,9 @@ class Stepper {
                           std::string* error) const = 0;
 };
 
+// The bound of state k (in the order of StateInputNames) among the limits.
+double StateLimit(const StateLimits& limits, int k);
+
 // Empty if the state is acceptable, else a sentence naming time, variable and value.
 std::string CheckState(double t, const double* y, const StateLimits& limits);
 
