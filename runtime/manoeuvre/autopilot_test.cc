@@ -104,9 +104,7 @@ class NaivePid : public RudderOrder {
 Outcome HoldCourse(const Autopilot::Options& o, const testing::NomotoShip& ship,
                    double duration_s, bool naive = false) {
   std::string error;
-  Rudder::Options rudder;
-  rudder.angle_limit_rad = DegToRad(35.0);
-  rudder.rate_limit_rad_s = DegToRad(2.3);
+  const Rudder::Options rudder = testing::LargeShipGear();
   std::unique_ptr<RudderOrder> order;
   if (naive) {
     order = std::make_unique<NaivePid>(o);

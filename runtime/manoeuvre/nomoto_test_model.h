@@ -8,10 +8,28 @@
 #include <cmath>
 #include <vector>
 
+#include "runtime/manoeuvre/orders.h"
+#include "runtime/manoeuvre/sign_convention.h"
 #include "runtime/manoeuvre/steering.h"
 #include "runtime/manoeuvre/time_series.h"
 
 namespace vsl::rt::manoeuvre::testing {
+
+// The steering gear of the tests: 35 deg, and 2.3 deg/s (IMO's 65 deg in 28 s), ideal servo.
+inline Rudder::Options LargeShipGear() {
+  Rudder::Options rudder;
+  rudder.angle_limit_rad = DegToRad(35.0);
+  rudder.rate_limit_rad_s = DegToRad(2.3);
+  return rudder;
+}
+
+// The 20/20 zig-zag, first to starboard from t = 0.
+inline ZigZag::Options ZigZag20() {
+  ZigZag::Options o;
+  o.rudder_angle_rad = DegToRad(20.0);
+  o.heading_check_rad = DegToRad(20.0);
+  return o;
+}
 
 struct NomotoShip {
   double T_s = 20.0;        // yaw time constant

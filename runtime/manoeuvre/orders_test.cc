@@ -228,12 +228,8 @@ TEST_CASE("a sampled zig-zag dates its reversal to the interpolated heading chec
 
 TEST_CASE("a zig-zag steered at every stage matches one steered once per step", "[orders]") {
   std::string error;
-  Rudder::Options rudder;
-  rudder.angle_limit_rad = DegToRad(35.0);
-  rudder.rate_limit_rad_s = DegToRad(2.3);
-  ZigZag::Options o;
-  o.rudder_angle_rad = DegToRad(20.0);
-  o.heading_check_rad = DegToRad(20.0);
+  const Rudder::Options rudder = testing::LargeShipGear();
+  ZigZag::Options o = testing::ZigZag20();
   const testing::NomotoShip ship;
   auto once = Steering::Create(ZigZag::Create(o, kLimit, &error), rudder, &error);
   auto staged = Steering::Create(ZigZag::Create(o, kLimit, &error), rudder, &error);

@@ -127,9 +127,7 @@ TEST_CASE("a turn that stops short is reported in words", "[turning]") {
 
 TEST_CASE("a Nomoto ship's turning circle settles on U / (K delta)", "[turning]") {
   std::string error;
-  Rudder::Options rudder;
-  rudder.angle_limit_rad = DegToRad(35.0);
-  rudder.rate_limit_rad_s = DegToRad(2.3);
+  const Rudder::Options rudder = testing::LargeShipGear();
   TurningCircle::Options o;
   o.side = Side::kPort;
   o.t_execute_s = 30.0;

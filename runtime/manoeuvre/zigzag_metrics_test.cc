@@ -93,12 +93,8 @@ TEST_CASE("zig-zag overshoots of a synthetic heading signal are exact", "[zigzag
 
 TEST_CASE("a zig-zag that never reaches its heading check says so", "[zigzag]") {
   std::string error;
-  Rudder::Options rudder;
-  rudder.angle_limit_rad = DegToRad(35.0);
-  rudder.rate_limit_rad_s = DegToRad(2.3);
-  ZigZag::Options o;
-  o.rudder_angle_rad = DegToRad(20.0);
-  o.heading_check_rad = DegToRad(20.0);
+  const Rudder::Options rudder = testing::LargeShipGear();
+  ZigZag::Options o = testing::ZigZag20();
   auto steering =
       Steering::Create(ZigZag::Create(o, rudder.angle_limit_rad, &error), rudder, &error);
   REQUIRE(steering);
@@ -141,12 +137,8 @@ TEST_CASE("a run that stops mid-swing reports the missing overshoots", "[zigzag]
 
 TEST_CASE("a closed-loop 20/20 zig-zag on a Nomoto ship", "[zigzag]") {
   std::string error;
-  Rudder::Options rudder;
-  rudder.angle_limit_rad = DegToRad(35.0);
-  rudder.rate_limit_rad_s = DegToRad(2.3);
-  ZigZag::Options o;
-  o.rudder_angle_rad = DegToRad(20.0);
-  o.heading_check_rad = DegToRad(20.0);
+  const Rudder::Options rudder = testing::LargeShipGear();
+  ZigZag::Options o = testing::ZigZag20();
   o.first_side = Side::kPort;
   o.t_execute_s = 10.0;
   auto steering =
