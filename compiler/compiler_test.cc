@@ -15,22 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<vsl::Compilation> Make() {
-  vsl::CompileOptions o = vsl::CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
-  return std::make_unique<vsl::Compilation>(o, [](const vsl::Diagnostic& d) { UNSCOPED_INFO(vsl::Render(d)); });
-}
+std::unique_ptr<vsl::Compilation> Make() { return vsl::testing::MakeCompilation(); }
 
-std::vector<std::string> AllVslFiles() {
-  std::vector<std::string> out;
-  for (const char* dir : {"tests/jit"}) {
-    fs::path root = fs::path(VSL_SOURCE_DIR) / dir;
-    if (!fs::exists(root)) continue;
-    for (const auto& e : fs::recursive_directory_iterator(root))
-      if (e.path().extension() == ".vsl") out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> AllVslFiles() { return vsl::testing::VslFilesUnder({"tests/jit"}); }
 
 // Writes a source file into a fresh folder under the system's temporary directory.
 fs::path WriteSource(const std::string& folder, const std::string& name, const std::string& text) {

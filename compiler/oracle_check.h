@@ -1,13 +1,17 @@
 // The test oracle of the compiler, shared by compiler/compiler_test.cc and
 // tests/all_vessels_test.cc: on random inputs a JIT-compiled vessel agrees with the
 // interpreter of the same graph to 1e-12 relative, and its symbolic Jacobian with central
-// differences of the interpreted total to 1e-6. Test-only (Catch2 assertions).
+// differences of the interpreted total to 1e-6; and the helpers both use to find and compile
+// the bundled files. Test-only (Catch2 assertions).
 #pragma once
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -15,6 +19,26 @@
 #include "compiler/compiler.h"
 
 namespace vsl::testing {
+
+// A compilation with the bundled stdlib whose diagnostics go to the test's log.
+inline std::unique_ptr<Compilation> MakeCompilation() {
+  CompileOptions o = CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
+  return std::make_unique<Compilation>(o, [](const Diagnostic& d) { UNSCOPED_INFO(Render(d)); });
+}
+
+// Every .vsl file below the given folders of the source tree, sorted.
+inline std::vector<std::string> VslFilesUnder(std::initializer_list<const char*> dirs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const char* dir : dirs) {
+    const fs::path root = fs::path(VSL_SOURCE_DIR) / dir;
+    if (!fs::exists(root)) continue;
+    for (const auto& e : fs::recursive_directory_iterator(root))
+      if (e.path().extension() == ".vsl") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 struct OracleCounts {
   long entries = 0;  // Jacobian entries compared with differences

@@ -15,22 +15,9 @@ using namespace vsl;
 
 namespace {
 
-std::vector<std::string> Files() {
-  std::vector<std::string> out;
-  for (const char* dir : {"stdlib", "models", "tests/models"}) {
-    fs::path root = fs::path(VSL_SOURCE_DIR) / dir;
-    if (!fs::exists(root)) continue;
-    for (const auto& e : fs::recursive_directory_iterator(root))
-      if (e.path().extension() == ".vsl") out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+std::vector<std::string> Files() { return testing::VslFilesUnder({"stdlib", "models", "tests/models"}); }
 
-std::unique_ptr<Compilation> Make() {
-  CompileOptions o = CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
-  return std::make_unique<Compilation>(o, [](const Diagnostic& d) { UNSCOPED_INFO(Render(d)); });
-}
+std::unique_ptr<Compilation> Make() { return testing::MakeCompilation(); }
 
 }  // namespace
 
