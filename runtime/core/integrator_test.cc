@@ -223,20 +223,12 @@ TEST_CASE("A force that turns NaN at t = 3 s stops the run there", "[integrator]
 }
 
 // Surge under a thrust set by a control law: F_X = thrust.
-class ThrustModel : public ForceModel {
+class ThrustModel : public testing::OneInstanceModel {
  public:
-  ThrustModel() {
-    info_.input_names = {"u", "thrust", "udot"};
-    info_.instance_names = {"propeller"};
-    info_.instance_active = {true};
-  }
-  const ForceModelInfo& Info() const override { return info_; }
+  ThrustModel() : OneInstanceModel({"u", "thrust", "udot"}, "propeller") {}
   void Total(const double* in, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
     out[0] = in[1] - added * in[2];
-  }
-  void PerInstance(const double* in, const double* p, double* out) const override {
-    Total(in, p, out);
   }
   void Jacobian(const double*, const double*, double* out) const override {
     for (int k = 0; k < 18; ++k) out[k] = 0.0;
@@ -244,9 +236,6 @@ class ThrustModel : public ForceModel {
     out[2] = -added;
   }
   double added = 100.0;
-
- private:
-  ForceModelInfo info_;
 };
 
 TEST_CASE("A control law drives an input during the run", "[integrator]") {
@@ -287,28 +276,17 @@ TEST_CASE("A control law drives an input during the run", "[integrator]") {
 }
 
 // F_Z = -a wdot^2: not affine in the acceleration.
-class QuadraticAddedMassModel : public ForceModel {
+class QuadraticAddedMassModel : public testing::OneInstanceModel {
  public:
-  QuadraticAddedMassModel() {
-    info_.input_names = {"wdot"};
-    info_.instance_names = {"bad"};
-    info_.instance_active = {true};
-  }
-  const ForceModelInfo& Info() const override { return info_; }
+  QuadraticAddedMassModel() : OneInstanceModel({"wdot"}, "bad") {}
   void Total(const double* in, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
     out[2] = -1000.0 * in[0] * in[0];
-  }
-  void PerInstance(const double* in, const double* p, double* out) const override {
-    Total(in, p, out);
   }
   void Jacobian(const double* in, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
     out[2] = -2000.0 * in[0];
   }
-
- private:
-  ForceModelInfo info_;
 };
 
 TEST_CASE("Invalid runs are refused with a sentence", "[integrator]") {

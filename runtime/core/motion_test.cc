@@ -7,31 +7,21 @@
 #include <catch2/catch.hpp>
 
 #include "runtime/core/integrator.h"
+#include "runtime/core/test_models.h"
 
 namespace vsl::rt {
 namespace {
 
 // No forces at all: reads the velocities only so that the runtime has slots to fill.
-class NoForceModel : public ForceModel {
+class NoForceModel : public testing::OneInstanceModel {
  public:
-  NoForceModel() {
-    info_.input_names = {"u", "v", "r"};
-    info_.instance_names = {"none"};
-    info_.instance_active = {true};
-  }
-  const ForceModelInfo& Info() const override { return info_; }
+  NoForceModel() : OneInstanceModel({"u", "v", "r"}, "none") {}
   void Total(const double*, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
-  }
-  void PerInstance(const double* in, const double* p, double* out) const override {
-    Total(in, p, out);
   }
   void Jacobian(const double*, const double*, double* out) const override {
     for (int k = 0; k < 18; ++k) out[k] = 0.0;
   }
-
- private:
-  ForceModelInfo info_;
 };
 
 TEST_CASE("Planar centripetal terms match m(u' - rv - xG r^2 - yG r') = X", "[motion]") {
@@ -104,26 +94,20 @@ TEST_CASE("A force-free body keeps its CG on a straight line while it spins", "[
 }
 
 // Constant force and a constant, fully coupled added-mass matrix A: F = F0 - A nu'.
-class CoupledAddedMassModel : public ForceModel {
+class CoupledAddedMassModel : public testing::OneInstanceModel {
  public:
-  CoupledAddedMassModel() {
-    info_.input_names = {"udot", "vdot", "wdot", "pdot", "qdot", "rdot"};
-    info_.instance_names = {"coupled"};
-    info_.instance_active = {true};
+  CoupledAddedMassModel()
+      : OneInstanceModel({"udot", "vdot", "wdot", "pdot", "qdot", "rdot"}, "coupled") {
     Eigen::Matrix<double, 6, 6> b;
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) b(i, j) = std::sin(1.0 + i + 3.0 * j);  // fixed "random"
     added = 300.0 * (b * b.transpose()) + 100.0 * Matrix6d::Identity();  // SPD
     f0 << 1000.0, -500.0, 2000.0, 300.0, -700.0, 150.0;
   }
-  const ForceModelInfo& Info() const override { return info_; }
   void Total(const double* in, const double*, double* out) const override {
     Eigen::Map<const Vector6d> acc(in);
     Eigen::Map<Vector6d> force(out);
     force = f0 - added * acc;
-  }
-  void PerInstance(const double* in, const double* p, double* out) const override {
-    Total(in, p, out);
   }
   void Jacobian(const double*, const double*, double* out) const override {
     Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>> jac(out);
@@ -131,9 +115,6 @@ class CoupledAddedMassModel : public ForceModel {
   }
   Matrix6d added;
   Vector6d f0;
-
- private:
-  ForceModelInfo info_;
 };
 
 TEST_CASE("Accelerations solve (M + A) nu' = F0 + f_cp on the free DOFs", "[motion]") {

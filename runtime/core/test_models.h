@@ -4,11 +4,31 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/core/force_model.h"
 
 namespace vsl::rt::testing {
+
+// The frame of the small one-instance models of the tests: inputs by name, one active instance
+// whose force is the total.
+class OneInstanceModel : public ForceModel {
+ public:
+  OneInstanceModel(std::vector<std::string> input_names, std::string instance) {
+    info_.input_names = std::move(input_names);
+    info_.instance_names = {std::move(instance)};
+    info_.instance_active = {true};
+  }
+  const ForceModelInfo& Info() const override { return info_; }
+  void PerInstance(const double* in, const double* p, double* out) const override {
+    Total(in, p, out);
+  }
+
+ private:
+  ForceModelInfo info_;
+};
 
 // A rectangular box of length L, beam B floating at draught T = T0 - z in heave (z up, from
 // the design waterline), with linear heave damping c and heave added mass a33:
@@ -122,28 +142,17 @@ class YachtModel : public ForceModel {
 };
 
 // F_X = -c (u^2 + 1): no speed balances it (x^2 + 1 = 0 in disguise).
-class NoEquilibriumModel : public ForceModel {
+class NoEquilibriumModel : public OneInstanceModel {
  public:
-  NoEquilibriumModel() {
-    info_.input_names = {"u"};
-    info_.instance_names = {"thing"};
-    info_.instance_active = {true};
-  }
-  const ForceModelInfo& Info() const override { return info_; }
+  NoEquilibriumModel() : OneInstanceModel({"u"}, "thing") {}
   void Total(const double* in, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
     out[0] = -100.0 * (in[0] * in[0] + 1.0);
-  }
-  void PerInstance(const double* in, const double* p, double* out) const override {
-    Total(in, p, out);
   }
   void Jacobian(const double* in, const double*, double* out) const override {
     for (int k = 0; k < 6; ++k) out[k] = 0.0;
     out[0] = -200.0 * in[0];
   }
-
- private:
-  ForceModelInfo info_;
 };
 
 }  // namespace vsl::rt::testing
