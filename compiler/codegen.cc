@@ -44,14 +44,24 @@ class Emitter {
     b_.SetInsertPoint(entry);
     std::vector<llvm::Value*> v(g_.size(), nullptr);
     std::map<std::pair<int, std::vector<int>>, std::pair<llvm::Value*, llvm::Value*>> calls;
+    // Inputs and parameters are loaded where they are first used, not all at the top: a
+    // model has dozens of parameters, and loads at the top stay live across the whole function
+    // (and across the blocks of a hypot), so the register allocator spills them. Loaded late,
+    // most fold into the arithmetic as memory operands (Mariner total: 331 -> 206 x86
+    // instructions).
+    auto A = [&](int k) {
+      if (!v[k]) {
+        const Node& leaf = g_.node(k);
+        v[k] = Load(leaf.op == Op::kInput ? in : par, leaf.index);
+      }
+      return v[k];
+    };
     for (int id : g_.Cone(spec.roots)) {
       const Node& n = g_.node(id);
-      auto A = [&](int k) { return v[k]; };
       llvm::Value* r = nullptr;
       switch (n.op) {
         case Op::kConst: r = llvm::ConstantFP::get(dbl_, n.value); break;
-        case Op::kInput: r = Load(in, n.index); break;
-        case Op::kParam: r = Load(par, n.index); break;
+        case Op::kInput: case Op::kParam: continue;  // loaded by A at the first use
         case Op::kAdd: r = b_.CreateFAdd(A(n.a), A(n.b)); break;
         case Op::kSub: r = b_.CreateFSub(A(n.a), A(n.b)); break;
         case Op::kMul: r = b_.CreateFMul(A(n.a), A(n.b)); break;
@@ -96,6 +106,7 @@ class Emitter {
         case Op::kExtern: case Op::kExternPartial: {
           // One call per distinct argument list gives the value and every partial.
           std::vector<int> args = g_.ExternArgs(n);
+          for (int k : args) A(k);
           auto key = std::make_pair(n.index, args);
           auto it = calls.find(key);
           if (it == calls.end()) it = calls.emplace(key, CallExtern(n.index, args, v)).first;
@@ -108,7 +119,7 @@ class Emitter {
       v[id] = r;
     }
     for (size_t k = 0; k < spec.roots.size(); ++k)
-      b_.CreateStore(v[spec.roots[k]], b_.CreateConstGEP1_32(dbl_, out, static_cast<unsigned>(k)));
+      b_.CreateStore(A(spec.roots[k]), b_.CreateConstGEP1_32(dbl_, out, static_cast<unsigned>(k)));
     b_.CreateRetVoid();
   }
 
