@@ -89,21 +89,24 @@ namespace {
 // c(nu) of motion.h, written out in scalars (it runs at every force evaluation, where Eigen's
 // temporaries for five cross products cost more than the arithmetic). rb = (m, xG, yG, zG,
 // then I_O row by row); c is added to *out with a minus sign, i.e. out += f_cp.
-inline void AddCentripetal(const double* rb, const double* nu, double* out) {
-  const double u = nu[0], v = nu[1], p = nu[3], q = nu[4], r = nu[5];
+// The horizontal-plane manoeuvre (roll and pitch rates zero): the general terms below with
+// p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
+inline void AddCentripetalPlanar(const double* rb, double u, double v, double r, double* out) {
   const double m = rb[0], gx = rb[1], gy = rb[2], gz = rb[3];
   const double* I = rb + 4;
-  if (p == 0.0 && q == 0.0) {
-    // The horizontal-plane manoeuvre (roll and pitch held): the general terms below with
-    // p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
-    const double rr = r * r;
-    out[0] -= m * (-r * v - gx * rr);
-    out[1] -= m * (r * u - gy * rr);
-    out[3] -= -r * (I[5] * r) - m * gz * r * u;
-    out[4] -= r * (I[2] * r) - m * gz * r * v;
-    out[5] -= m * (gx * r * u + gy * r * v);
-    return;
-  }
+  const double rr = r * r;
+  out[0] -= m * (-r * v - gx * rr);
+  out[1] -= m * (r * u - gy * rr);
+  out[3] -= -r * (I[5] * r) - m * gz * r * u;
+  out[4] -= r * (I[2] * r) - m * gz * r * v;
+  out[5] -= m * (gx * r * u + gy * r * v);
+}
+
+inline void AddCentripetal(const double* rb, const double* nu, double* out) {
+  const double u = nu[0], v = nu[1], p = nu[3], q = nu[4], r = nu[5];
+  if (p == 0.0 && q == 0.0) return AddCentripetalPlanar(rb, u, v, r, out);
+  const double m = rb[0], gx = rb[1], gy = rb[2], gz = rb[3];
+  const double* I = rb + 4;
   // Omega x U and Omega x omega, with Omega = (0, 0, r). The frame turns about z only, so
   // the heave velocity w has no part in them.
   const double fu_x = -r * v, fu_y = r * u;
@@ -155,6 +158,10 @@ MotionEquations::MotionEquations(const MotionProblem& problem)
     if (slots_.state[k] >= 0) state_slots_.emplace_back(slots_.state[k], k);
   for (int k = kUdot; k <= kRdot; ++k)
     if (slots_.state[k] >= 0) acceleration_slots_.push_back(slots_.state[k]);
+  const auto& y0 = problem.initial_state;
+  planar_ = !problem.free_dofs[2] && !problem.free_dofs[3] && !problem.free_dofs[4] &&
+            y0[kW] == 0.0 && y0[kP] == 0.0 && y0[kQ] == 0.0;
+  for (int k = 0; k < 12; ++k) planar_full_[k] = y0[k];
 }
 
 void MotionEquations::PrepareInputs(double t, const double* y) {
@@ -292,7 +299,24 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
 }
 
 bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::string* error) {
+  return EvaluateStates<false>(t, y, ydot, error);
+}
+
+bool MotionEquations::EvaluatePlanar(double t, const double* y6, double* ydot6,
+                                     std::string* error) {
+  return EvaluateStates<true>(t, y6, ydot6, error);
+}
+
+template <bool kPlanar>
+bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
+                                     std::string* error) {
   ++evaluations_;
+  // The planar state goes into the full one, whose held entries never change.
+  const double* y = y_in;
+  if constexpr (kPlanar) {
+    for (int i = 0; i < 6; ++i) planar_full_[kPlanarStates[i]] = y_in[i];
+    y = planar_full_;
+  }
   PrepareInputs(t, y);
   double f[6];
   model_.Total(inputs_.data(), params_.data(), f);
@@ -311,7 +335,12 @@ bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::str
   if (every && !ComputeAddedMass(t, error)) return false;
 
   double rhs[6] = {f[0], f[1], f[2], f[3], f[4], f[5]};
-  if (problem_.rigid_body_centripetal) AddCentripetal(rigid_body_, y + 6, rhs);
+  if (problem_.rigid_body_centripetal) {
+    if constexpr (kPlanar)
+      AddCentripetalPlanar(rigid_body_, y[kU], y[kV], y[kR], rhs);
+    else
+      AddCentripetal(rigid_body_, y + 6, rhs);
+  }
 
   // Held DOFs have zero acceleration, so only the free rows and columns of (M + A) enter; the
   // held rows would give the constraint forces, which nobody needs here.
@@ -328,6 +357,11 @@ bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::str
     for (int a = 0; a < nfree_; ++a) b[a] = rhs[free_[a]];
     lu_.Solve(b);
     for (int a = 0; a < nfree_; ++a) acc[free_[a]] = b[a];
+  } else if constexpr (kPlanar) {
+    // The heave, roll and pitch rows and columns of the inverse are zero; leaving their
+    // terms out changes no bit of the sum.
+    for (int i : {0, 1, 5})
+      acc[i] = inverse_[i][0] * rhs[0] + inverse_[i][1] * rhs[1] + inverse_[i][5] * rhs[5];
   } else {
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) acc[i] += inverse_[i][j] * rhs[j];
@@ -344,13 +378,22 @@ bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::str
   for (int k = 0; k < 6; ++k) acc_(k) = acc[k];
 
   const double psi = y[kPsi], c = std::cos(psi), s = std::sin(psi);
-  ydot[kX] = y[kU] * c - y[kV] * s;
-  ydot[kY] = y[kU] * s + y[kV] * c;
-  ydot[kZ] = y[kW];
-  ydot[kPhi] = y[kP];
-  ydot[kTheta] = y[kQ];
-  ydot[kPsi] = y[kR];
-  for (int k = 0; k < 6; ++k) ydot[6 + k] = acc[k];
+  if constexpr (kPlanar) {
+    ydot[0] = y[kU] * c - y[kV] * s;
+    ydot[1] = y[kU] * s + y[kV] * c;
+    ydot[2] = y[kR];
+    ydot[3] = acc[0];
+    ydot[4] = acc[1];
+    ydot[5] = acc[5];
+  } else {
+    ydot[kX] = y[kU] * c - y[kV] * s;
+    ydot[kY] = y[kU] * s + y[kV] * c;
+    ydot[kZ] = y[kW];
+    ydot[kPhi] = y[kP];
+    ydot[kTheta] = y[kQ];
+    ydot[kPsi] = y[kR];
+    for (int k = 0; k < 6; ++k) ydot[6 + k] = acc[k];
+  }
   return true;
 }
 

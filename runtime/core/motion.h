@@ -110,6 +110,20 @@ class MotionEquations {
   // mass or an acceleration is not finite, or (M + A) is singular.
   bool Evaluate(double t, const double* y, double* ydot, std::string* error);
 
+  // The horizontal-plane manoeuvre, a ship's usual case: heave, roll and pitch held with
+  // w = p = q = 0 at the start, so that z, phi and theta keep their initial values and only
+  // these six states move. A stepper may then carry just them, half the work of all 12 for
+  // the same numbers (EvaluatePlanar is Evaluate with the held states left out).
+  static constexpr std::array<int, 6> kPlanarStates = {kX, kY, kPsi, kU, kV, kR};
+  bool planar() const { return planar_; }
+  // y[6] -> ydot[6] in the order of kPlanarStates; only when planar().
+  bool EvaluatePlanar(double t, const double* y6, double* ydot6, std::string* error);
+  // The 12-state of a planar one: the held states at their initial values.
+  void ExpandPlanar(const double* y6, double* y12) const {
+    for (int k = 0; k < 12; ++k) y12[k] = problem_.initial_state[k];
+    for (int i = 0; i < 6; ++i) y12[kPlanarStates[i]] = y6[i];
+  }
+
   // Runs the problem's sampled control, if any, at an accepted state y[12].
   void Sample(double t, const double* y) {
     if (!problem_.sampled_control) return;
@@ -139,6 +153,9 @@ class MotionEquations {
     void Solve(double* b) const;
   };
 
+  // Evaluate (kPlanar = false, y of 12) and EvaluatePlanar (y of kPlanarStates) in one.
+  template <bool kPlanar>
+  bool EvaluateStates(double t, const double* y, double* ydot, std::string* error);
   void PrepareInputs(double t, const double* y);
   bool ComputeAddedMass(double t, std::string* error);
   bool FactorFreeBlock();
@@ -160,6 +177,8 @@ class MotionEquations {
   std::vector<std::pair<int, int>> state_slots_;
   std::vector<int> acceleration_slots_;
   long evaluations_ = 0;
+  bool planar_ = false;
+  double planar_full_[12] = {};  // EvaluatePlanar's 12-state: held states at initial values
 };
 
 }  // namespace vsl::rt

@@ -10,8 +10,9 @@
 namespace vsl::rt::internal {
 namespace {
 
-constexpr int kStates = 12;
-
+// kStates = 12 integrates every state; 6 the states of a planar manoeuvre
+// (MotionEquations::kPlanarStates), whose held states never change.
+template <int kStates>
 class RungeKuttaStepper : public Stepper {
  public:
   RungeKuttaStepper(MotionEquations& equations, const SimulationOptions& options)
@@ -30,9 +31,12 @@ class RungeKuttaStepper : public Stepper {
     for (int i = 0; i < stages_; ++i)
       for (int j = 0; j < i; ++j) a_[static_cast<size_t>(i) * stages_ + j] = table->A[i][j];
     k_.assign(static_cast<size_t>(stages_) * kStates, 0.0);
-    for (int s = 0; s < kStates; ++s) limit_[s] = StateLimit(options_.limits, s);
+    for (int s = 0; s < kStates; ++s) {
+      limit_[s] = StateLimit(options_.limits, Full(s));
+      y_[s] = y0[Full(s)];
+    }
+    for (int k = 0; k < 12; ++k) full_[k] = y0[k];
     t_ = t0;
-    for (int s = 0; s < kStates; ++s) y_[s] = y0[s];
     return true;
   }
 
@@ -56,11 +60,11 @@ class RungeKuttaStepper : public Stepper {
       const double t_next = i + 1 == n ? tout : start + static_cast<double>(i + 1) * h;
       if (!Step(t, t_next - t, message)) {
         *t_reached = t_;
-        for (int s = 0; s < kStates; ++s) y[s] = y_[s];
+        for (int k = 0; k < 12; ++k) y[k] = full_[k];
         return StepStatus::kDiverged;
       }
     }
-    for (int s = 0; s < kStates; ++s) y[s] = y_[s];
+    for (int k = 0; k < 12; ++k) y[k] = full_[k];
     *t_reached = t_;
     return StepStatus::kOk;
   }
@@ -86,8 +90,7 @@ class RungeKuttaStepper : public Stepper {
         for (int s = 0; s < kStates; ++s) stage[s] += ha * kj[s];
       }
       ++rhs_evaluations_;
-      if (!equations_.Evaluate(t + c_[i] * h, stage, &k_[static_cast<size_t>(i) * kStates],
-                               message))
+      if (!Evaluate(t + c_[i] * h, stage, &k_[static_cast<size_t>(i) * kStates], message))
         return false;
     }
     double next[kStates];
@@ -99,14 +102,35 @@ class RungeKuttaStepper : public Stepper {
       for (int s = 0; s < kStates; ++s) next[s] += hb * ki[s];
     }
     if (!StateAcceptable(next)) {
-      *message = CheckState(t + h, next, options_.limits);
+      double full[12];
+      for (int k = 0; k < 12; ++k) full[k] = full_[k];
+      for (int s = 0; s < kStates; ++s) full[Full(s)] = next[s];
+      *message = CheckState(t + h, full, options_.limits);
       if (!message->empty()) return false;
     }
-    for (int s = 0; s < kStates; ++s) y_[s] = next[s];
+    for (int s = 0; s < kStates; ++s) {
+      y_[s] = next[s];
+      full_[Full(s)] = next[s];
+    }
     t_ = t + h;
     ++steps_;
-    equations_.Sample(t_, y_);
+    equations_.Sample(t_, full_);
     return true;
+  }
+
+  // The index in the 12-state of state s of this stepper.
+  static constexpr int Full(int s) {
+    if constexpr (kStates == 12)
+      return s;
+    else
+      return MotionEquations::kPlanarStates[s];
+  }
+
+  bool Evaluate(double t, const double* y, double* ydot, std::string* message) {
+    if constexpr (kStates == 12)
+      return equations_.Evaluate(t, y, ydot, message);
+    else
+      return equations_.EvaluatePlanar(t, y, ydot, message);
   }
 
   // The fast test of CheckState: finite and within the limits; CheckState says what is wrong.
@@ -121,7 +145,8 @@ class RungeKuttaStepper : public Stepper {
   int stages_ = 0;
   std::vector<double> a_, b_, c_, k_;
   double y_[kStates] = {};
-  double limit_[kStates] = {};  // of each state, in the order of StateInputNames
+  double full_[12] = {};        // y_ in the 12-state, for Sample and the caller
+  double limit_[kStates] = {};  // of each state
   double t_ = 0.0;
   long steps_ = 0, rhs_evaluations_ = 0;
 };
@@ -131,7 +156,12 @@ class RungeKuttaStepper : public Stepper {
 std::unique_ptr<Stepper> MakeRungeKuttaStepper(MotionEquations& equations,
                                                const SimulationOptions& options, double t0,
                                                const double* y0, std::string* error) {
-  auto stepper = std::make_unique<RungeKuttaStepper>(equations, options);
+  if (equations.planar()) {
+    auto stepper = std::make_unique<RungeKuttaStepper<6>>(equations, options);
+    if (!stepper->Setup(t0, y0, error)) return nullptr;
+    return stepper;
+  }
+  auto stepper = std::make_unique<RungeKuttaStepper<12>>(equations, options);
   if (!stepper->Setup(t0, y0, error)) return nullptr;
   return stepper;
 }

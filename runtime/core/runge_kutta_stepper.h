@@ -8,6 +8,7 @@
 // a whole step of a hand-written manoeuvring model with RK4. This loop costs a few dozen
 // nanoseconds. ARKODE runs every adaptive simulation, and fixed steps on request
 // (SimulationOptions::fixed_step_engine); the tests check that both give the same answer.
+// A planar manoeuvre (MotionEquations::planar) is stepped in its six moving states only.
 #pragma once
 
 #include <memory>
