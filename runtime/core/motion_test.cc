@@ -159,6 +159,40 @@ TEST_CASE("Accelerations solve (M + A) nu' = F0 + f_cp on the free DOFs", "[moti
   }
 }
 
+TEST_CASE("A planar manoeuvre's six states give the same derivatives as all twelve",
+          "[motion]") {
+  CoupledAddedMassModel model;
+  MotionProblem p;
+  p.model = &model;
+  p.mass = MassPropertiesFromRadiiOfGyration(1000.0, {0.5, -0.2, 5.0}, 1.0, 2.0, 2.0);
+  p.inputs.assign(6, 0.0);
+  // Heel and pitch held at non-zero angles: they stay, as the full equations keep them.
+  p.initial_state = {10, -4, 0.2, 0.1, -0.05, 0.3, 2.0, 0.3, 0, 0, 0, 0.15};
+  p.free_dofs = DofMask{true, true, false, false, false, true};
+  for (AddedMassUpdate update : {AddedMassUpdate::kOnce, AddedMassUpdate::kEveryEvaluation}) {
+    p.added_mass_update = update;
+    MotionEquations eqm(p);
+    REQUIRE(eqm.planar());
+    std::string error;
+    REQUIRE(eqm.Initialize(0.0, &error));
+    std::array<double, 12> ydot{};
+    REQUIRE(eqm.Evaluate(0.0, p.initial_state.data(), ydot.data(), &error));
+    double y6[6], ydot6[6], y12[12];
+    for (int i = 0; i < 6; ++i) y6[i] = p.initial_state[MotionEquations::kPlanarStates[i]];
+    REQUIRE(eqm.EvaluatePlanar(0.0, y6, ydot6, &error));
+    for (int i = 0; i < 6; ++i) CHECK(ydot6[i] == ydot[MotionEquations::kPlanarStates[i]]);
+    for (int k : {kZ, kPhi, kTheta, kW, kP, kQ}) CHECK(ydot[k] == 0.0);
+    eqm.ExpandPlanar(y6, y12);
+    for (int k = 0; k < 12; ++k) CHECK(y12[k] == p.initial_state[k]);
+  }
+  // Not planar: a free heave, or a roll rate that moves the heel.
+  p.free_dofs = DofMask{true, true, true, false, false, true};
+  CHECK_FALSE(MotionEquations(p).planar());
+  p.free_dofs = DofMask{true, true, false, false, false, true};
+  p.initial_state[kP] = 0.01;
+  CHECK_FALSE(MotionEquations(p).planar());
+}
+
 TEST_CASE("DOF masks parse by name", "[motion]") {
   DofMask m;
   std::string error;
