@@ -161,17 +161,12 @@ MotionEquations::MotionEquations(const MotionProblem& problem)
   const auto& y0 = problem.initial_state;
   planar_ = !problem.free_dofs[2] && !problem.free_dofs[3] && !problem.free_dofs[4] &&
             y0[kW] == 0.0 && y0[kP] == 0.0 && y0[kQ] == 0.0;
-  for (int k = 0; k < 12; ++k) planar_full_[k] = y0[k];
+  for (int k = 0; k < 12; ++k) state18_[k] = y0[k];
 }
 
-void MotionEquations::PrepareInputs(double t, const double* y) {
-  if (problem_.control_law) {
-    double state18[18];
-    for (int k = 0; k < 12; ++k) state18[k] = y[k];
-    for (int k = 0; k < 6; ++k) state18[12 + k] = acc_(k);
-    problem_.control_law(t, state18, inputs_.data());
-  }
-  for (const auto& [slot, k] : state_slots_) inputs_[slot] = y[k];
+void MotionEquations::PrepareInputs(double t) {
+  if (problem_.control_law) problem_.control_law(t, state18_, inputs_.data());
+  for (const auto& [slot, k] : state_slots_) inputs_[slot] = state18_[k];
   for (int slot : acceleration_slots_) inputs_[slot] = 0.0;
   if (slots_.time >= 0) inputs_[slots_.time] = t;
 }
@@ -239,8 +234,9 @@ bool MotionEquations::FactorFreeBlock() {
 }
 
 bool MotionEquations::Initialize(double t0, std::string* error) {
-  const double* y = problem_.initial_state.data();
-  PrepareInputs(t0, y);
+  for (int k = 0; k < 12; ++k) state18_[k] = problem_.initial_state[k];
+  for (int k = 12; k < 18; ++k) state18_[k] = 0.0;
+  PrepareInputs(t0);
   double f0[6];
   model_.Total(inputs_.data(), params_.data(), f0);
   for (int i = 0; i < 6; ++i)
@@ -294,7 +290,6 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
     lu_.Solve(e);
     for (int i = 0; i < nfree_; ++i) inverse_[free_[i]][free_[j]] = e[i];
   }
-  acc_.setZero();
   return true;
 }
 
@@ -311,13 +306,14 @@ template <bool kPlanar>
 bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
                                      std::string* error) {
   ++evaluations_;
-  // The planar state goes into the full one, whose held entries never change.
-  const double* y = y_in;
+  // A planar state goes into the full one, whose held entries never change.
   if constexpr (kPlanar) {
-    for (int i = 0; i < 6; ++i) planar_full_[kPlanarStates[i]] = y_in[i];
-    y = planar_full_;
+    for (int i = 0; i < 6; ++i) state18_[kPlanarStates[i]] = y_in[i];
+  } else {
+    for (int k = 0; k < 12; ++k) state18_[k] = y_in[k];
   }
-  PrepareInputs(t, y);
+  const double* y = state18_;
+  PrepareInputs(t);
   double f[6];
   model_.Total(inputs_.data(), params_.data(), f);
   // One test for the common case; the sum of finite forces is finite short of overflow.
@@ -330,7 +326,6 @@ bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
         return false;
       }
   }
-  for (int i = 0; i < 6; ++i) f0_(i) = f[i];
   const bool every = problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation;
   if (every && !ComputeAddedMass(t, error)) return false;
 
@@ -375,7 +370,11 @@ bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
         return false;
       }
   }
-  for (int k = 0; k < 6; ++k) acc_(k) = acc[k];
+  if constexpr (kPlanar) {
+    for (int i : {0, 1, 5}) state18_[12 + i] = acc[i];  // the held ones stay zero
+  } else {
+    for (int k = 0; k < 6; ++k) state18_[12 + k] = acc[k];
+  }
 
   const double psi = y[kPsi], c = std::cos(psi), s = std::sin(psi);
   if constexpr (kPlanar) {

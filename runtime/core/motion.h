@@ -127,17 +127,16 @@ class MotionEquations {
   // Runs the problem's sampled control, if any, at an accepted state y[12].
   void Sample(double t, const double* y) {
     if (!problem_.sampled_control) return;
-    double state18[18];
-    for (int k = 0; k < 12; ++k) state18[k] = y[k];
-    for (int k = 0; k < 6; ++k) state18[12 + k] = acc_(k);
-    problem_.sampled_control(t, state18);
+    for (int k = 0; k < 12; ++k) state18_[k] = y[k];
+    problem_.sampled_control(t, state18_);
   }
 
-  // Of the last Evaluate: the inputs given to the model (control law applied), the
-  // accelerations nu' and the force F0.
+  // Of the last Evaluate: the inputs given to the model (control law applied) and the
+  // accelerations nu'.
   const std::vector<double>& inputs() const { return inputs_; }
-  const Vector6d& accelerations() const { return acc_; }
-  const Vector6d& force() const { return f0_; }
+  Eigen::Map<const Vector6d> accelerations() const {
+    return Eigen::Map<const Vector6d>(state18_ + 12);
+  }
   const Matrix6d& added_mass() const { return added_; }
   const Matrix6d& mass_matrix() const { return mass_matrix_; }
   long evaluations() const { return evaluations_; }
@@ -156,7 +155,8 @@ class MotionEquations {
   // Evaluate (kPlanar = false, y of 12) and EvaluatePlanar (y of kPlanarStates) in one.
   template <bool kPlanar>
   bool EvaluateStates(double t, const double* y, double* ydot, std::string* error);
-  void PrepareInputs(double t, const double* y);
+  // The model's inputs at time t and state18_ (control law, then the state slots).
+  void PrepareInputs(double t);
   bool ComputeAddedMass(double t, std::string* error);
   bool FactorFreeBlock();
 
@@ -166,7 +166,6 @@ class MotionEquations {
   std::vector<double> inputs_, params_, jac_;
   int cols_ = 0;
   Matrix6d mass_matrix_, added_;
-  Vector6d acc_ = Vector6d::Zero(), f0_ = Vector6d::Zero();
   std::array<int, 6> free_{};
   int nfree_ = 0;
   SmallLu lu_;
@@ -178,7 +177,10 @@ class MotionEquations {
   std::vector<int> acceleration_slots_;
   long evaluations_ = 0;
   bool planar_ = false;
-  double planar_full_[12] = {};  // EvaluatePlanar's 12-state: held states at initial values
+  // Eq. (1)'s 18-state of the latest evaluation or sample: the state and the accelerations.
+  // What the control laws see; EvaluatePlanar writes only its six states into it (the held
+  // ones keep their initial values).
+  double state18_[18] = {};
 };
 
 }  // namespace vsl::rt
