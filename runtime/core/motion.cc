@@ -91,15 +91,49 @@ namespace {
 // then I_O row by row); c is added to *out with a minus sign, i.e. out += f_cp.
 // The horizontal-plane manoeuvre (roll and pitch rates zero): the general terms below with
 // p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
-inline void AddCentripetalPlanar(const double* rb, double u, double v, double r, double* out) {
-  const double m = rb[0], gx = rb[1], gy = rb[2], gz = rb[3];
-  const double* I = rb + 4;
+// The messages of EvaluateStates, out of line so that the hot path stays small enough to be
+// inlined: false, with the first non-finite value of values[0..n) named in *error.
+[[gnu::cold, gnu::noinline]] bool NonFiniteForce(double t, const double* f, std::string* error) {
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(f[i])) {
+      if (error)
+        *error = fmt::format("At t = {:.6g} s the force model returned {} = {} (not finite).", t,
+                             ForceComponentNames()[i], f[i]);
+      return false;
+    }
+  return true;  // the sum overflowed; every component is finite
+}
+
+// acc[i] is the acceleration of DOF dofs[i].
+[[gnu::cold, gnu::noinline]] bool NonFiniteAcceleration(double t, const double* acc,
+                                                        const int* dofs, int n,
+                                                        std::string* error) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(acc[i])) {
+      if (error)
+        *error = fmt::format("At t = {:.6g} s the acceleration {} is not finite.", t,
+                             StateInputNames()[kUdot + dofs[i]]);
+      return false;
+    }
+  return true;
+}
+
+// The surge, sway and yaw rows, which are all a planar manoeuvre needs.
+inline void AddCentripetalHorizontal(const double* rb, double u, double v, double r, double* x,
+                                     double* y, double* n) {
+  const double m = rb[0], gx = rb[1], gy = rb[2];
   const double rr = r * r;
-  out[0] -= m * (-r * v - gx * rr);
-  out[1] -= m * (r * u - gy * rr);
+  *x -= m * (-r * v - gx * rr);
+  *y -= m * (r * u - gy * rr);
+  *n -= m * (gx * r * u + gy * r * v);
+}
+
+inline void AddCentripetalPlanar(const double* rb, double u, double v, double r, double* out) {
+  const double m = rb[0], gz = rb[3];
+  const double* I = rb + 4;
+  AddCentripetalHorizontal(rb, u, v, r, &out[0], &out[1], &out[5]);
   out[3] -= -r * (I[5] * r) - m * gz * r * u;
   out[4] -= r * (I[2] * r) - m * gz * r * v;
-  out[5] -= m * (gx * r * u + gy * r * v);
 }
 
 inline void AddCentripetal(const double* rb, const double* nu, double* out) {
@@ -293,6 +327,41 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
   return true;
 }
 
+inline bool MotionEquations::Force(double t, double* f, std::string* error) {
+  PrepareInputs(t);
+  model_.Total(inputs_.data(), params_.data(), f);
+  // One test for the common case; the sum of finite forces is finite short of overflow.
+  if (!std::isfinite(f[0] + f[1] + f[2] + f[3] + f[4] + f[5])) return NonFiniteForce(t, f, error);
+  return true;
+}
+
+inline bool MotionEquations::PlanarAccelerations(double t, const double* f, double* ydot,
+                                                 std::string* error) {
+  const double u = state18_[kU], v = state18_[kV], r = state18_[kR];
+  double x = f[0], y = f[1], n = f[5];
+  if (problem_.rigid_body_centripetal) AddCentripetalHorizontal(rigid_body_, u, v, r, &x, &y, &n);
+  // The heave, roll and pitch rows and columns of the inverse are zero; leaving their terms
+  // out changes no bit of the sums of the general path.
+  const double(&a)[6][6] = inverse_;
+  const double acc[3] = {a[0][0] * x + a[0][1] * y + a[0][5] * n,
+                         a[1][0] * x + a[1][1] * y + a[1][5] * n,
+                         a[5][0] * x + a[5][1] * y + a[5][5] * n};
+  static constexpr int kDofs[3] = {0, 1, 5};
+  if (!std::isfinite(acc[0] + acc[1] + acc[2]) && !NonFiniteAcceleration(t, acc, kDofs, 3, error))
+    return false;
+  state18_[kUdot] = acc[0];
+  state18_[kVdot] = acc[1];
+  state18_[kRdot] = acc[2];
+  const double psi = state18_[kPsi], c = std::cos(psi), s = std::sin(psi);
+  ydot[0] = u * c - v * s;
+  ydot[1] = u * s + v * c;
+  ydot[2] = r;
+  ydot[3] = acc[0];
+  ydot[4] = acc[1];
+  ydot[5] = acc[2];
+  return true;
+}
+
 bool MotionEquations::Evaluate(double t, const double* y, double* ydot, std::string* error) {
   return EvaluateStates<false>(t, y, ydot, error);
 }
@@ -313,20 +382,12 @@ bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
     for (int k = 0; k < 12; ++k) state18_[k] = y_in[k];
   }
   const double* y = state18_;
-  PrepareInputs(t);
   double f[6];
-  model_.Total(inputs_.data(), params_.data(), f);
-  // One test for the common case; the sum of finite forces is finite short of overflow.
-  if (!std::isfinite(f[0] + f[1] + f[2] + f[3] + f[4] + f[5])) {
-    for (int i = 0; i < 6; ++i)
-      if (!std::isfinite(f[i])) {
-        if (error)
-          *error = fmt::format("At t = {:.6g} s the force model returned {} = {} (not finite).",
-                               t, ForceComponentNames()[i], f[i]);
-        return false;
-      }
-  }
+  if (!Force(t, f, error)) return false;
   const bool every = problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation;
+  if constexpr (kPlanar) {
+    if (!every) return PlanarAccelerations(t, f, ydot, error);
+  }
   if (every && !ComputeAddedMass(t, error)) return false;
 
   double rhs[6] = {f[0], f[1], f[2], f[3], f[4], f[5]};
@@ -352,24 +413,14 @@ bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
     for (int a = 0; a < nfree_; ++a) b[a] = rhs[free_[a]];
     lu_.Solve(b);
     for (int a = 0; a < nfree_; ++a) acc[free_[a]] = b[a];
-  } else if constexpr (kPlanar) {
-    // The heave, roll and pitch rows and columns of the inverse are zero; leaving their
-    // terms out changes no bit of the sum.
-    for (int i : {0, 1, 5})
-      acc[i] = inverse_[i][0] * rhs[0] + inverse_[i][1] * rhs[1] + inverse_[i][5] * rhs[5];
   } else {
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) acc[i] += inverse_[i][j] * rhs[j];
   }
-  if (!std::isfinite(acc[0] + acc[1] + acc[2] + acc[3] + acc[4] + acc[5])) {
-    for (int k = 0; k < 6; ++k)
-      if (!std::isfinite(acc[k])) {
-        if (error)
-          *error = fmt::format("At t = {:.6g} s the acceleration {} is not finite.", t,
-                               StateInputNames()[kUdot + k]);
-        return false;
-      }
-  }
+  static constexpr int kDofs[6] = {0, 1, 2, 3, 4, 5};
+  if (!std::isfinite(acc[0] + acc[1] + acc[2] + acc[3] + acc[4] + acc[5]) &&
+      !NonFiniteAcceleration(t, acc, kDofs, 6, error))
+    return false;
   if constexpr (kPlanar) {
     for (int i : {0, 1, 5}) state18_[12 + i] = acc[i];  // the held ones stay zero
   } else {

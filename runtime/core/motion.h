@@ -157,6 +157,10 @@ class MotionEquations {
   bool EvaluateStates(double t, const double* y, double* ydot, std::string* error);
   // The model's inputs at time t and state18_ (control law, then the state slots).
   void PrepareInputs(double t);
+  // The model's force F0 at t and state18_, checked finite.
+  bool Force(double t, double* f, std::string* error);
+  // The rest of EvaluatePlanar with constant added mass: accelerations and derivatives.
+  bool PlanarAccelerations(double t, const double* f, double* ydot, std::string* error);
   bool ComputeAddedMass(double t, std::string* error);
   bool FactorFreeBlock();
 
