@@ -1,5 +1,7 @@
 #include "runtime/manoeuvre/steering.h"
 
+#include <limits>
+
 namespace vsl::rt::manoeuvre {
 
 std::unique_ptr<Steering> Steering::Create(std::unique_ptr<RudderOrder> order,
@@ -32,6 +34,7 @@ void Steering::Sample(double t_s, double psi_rad, double r_rad_s) {
     rudder = rudder_.Advance(at_switch, last_order_rad_, t_s - since);
   }
   hold_ = {true, t_s, rudder, last_order_rad_};
+  held_t_s_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 RudderResponse Steering::Evaluate(double t_s, double psi_rad, double r_rad_s) {

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,8 +61,13 @@ class Steering {
   void Sample(double t_s, double psi_rad, double r_rad_s);
   double Held(double t_s) const {
     if (!hold_.valid) return rudder_.ClampOrder(initial_rudder_rad_);
+    // Runge-Kutta stages share times (RK4's two midpoints): the last answer is kept until
+    // the next Sample.
+    if (t_s == held_t_s_) return held_rudder_rad_;
     const Hold& h = t_s >= hold_.t_s || !previous_.valid ? hold_ : previous_;
-    return rudder_.Advance(h.rudder_rad, h.order_rad, t_s - h.t_s);
+    held_t_s_ = t_s;
+    held_rudder_rad_ = rudder_.Advance(h.rudder_rad, h.order_rad, t_s - h.t_s);
+    return held_rudder_rad_;
   }
   void set_initial_rudder(double rudder_rad) { initial_rudder_rad_ = rudder_rad; }
 
@@ -106,6 +112,7 @@ class Steering {
     double t_s = 0.0, rudder_rad = 0.0, order_rad = 0.0;
   };
   Hold hold_, previous_;
+  mutable double held_t_s_ = std::numeric_limits<double>::quiet_NaN(), held_rudder_rad_ = 0.0;
   std::vector<std::unique_ptr<RudderOrder>> spare_;  // copies no longer in the history
   double initial_rudder_rad_ = 0.0;
 };
