@@ -100,7 +100,10 @@ double Rudder::Advance(double delta_rad, double command_rad, double dt_s) const 
     cache_next_ = 1 - cache_next_;
   }
   remaining_gap *= decay;
-  return target - std::copysign(remaining_gap, error);
+  const double next = target - std::copysign(remaining_gap, error);
+  // An ulp from the order the approach stalls in rounding (0.9 ulp rounds back to 1 ulp), and
+  // the rudder would never arrive; the exact response is then within an ulp of the order.
+  return next == delta_rad ? target : next;
 }
 
 }  // namespace vsl::rt::manoeuvre

@@ -56,6 +56,21 @@ TEST_CASE("an ideal servo ramps at the rate limit and stops at the angle limit",
   CHECK(RadToDeg(Rudder(instant).Advance(0.0, DegToRad(35.0), 1e-3)) == Approx(35.0));
 }
 
+TEST_CASE("the servo arrives at its order instead of stalling an ulp short", "[rudder]") {
+  // Steps of 0.1 s with T = 1 s: each leaves e^-0.1 = 0.9 of the gap, and 0.9 ulp rounds back to
+  // 1 ulp, so without care the rudder would sit an ulp from 20 deg for ever.
+  const Rudder rudder(Rudder::MarinerOptions());
+  const double order = DegToRad(20.0);
+  double delta = DegToRad(-1.1);
+  for (int step = 0; step < 600; ++step) delta = rudder.Advance(delta, order, 0.1);
+  CHECK(delta == order);
+  for (double start : {DegToRad(19.0), DegToRad(-35.0)}) {
+    delta = start;
+    for (int step = 0; step < 600; ++step) delta = rudder.Advance(delta, -order, 0.1);
+    CHECK(delta == -order);
+  }
+}
+
 TEST_CASE("the Mariner servo's closed form matches integrating its rate", "[rudder]") {
   const Rudder rudder(Rudder::MarinerOptions());
   // The servo equation of mariner.md §5: rate-limited at 5 deg/s far from the order.
