@@ -6,13 +6,14 @@ namespace vsl::rt::internal {
 namespace {
 
 ButcherTablePtr ClassicalRk4Table() {
-  double c[4] = {0.0, 0.5, 0.5, 1.0};
-  double a[16] = {0.0, 0.0, 0.0, 0.0,
-                  0.5, 0.0, 0.0, 0.0,
-                  0.0, 0.5, 0.0, 0.0,
-                  0.0, 0.0, 1.0, 0.0};
-  double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
-  return ButcherTablePtr(ARKodeButcherTable_Create(4, 4, 0, c, a, b, nullptr));
+  using T = ClassicalRk4;
+  double c[4], a[16], b[4];
+  for (int i = 0; i < T::kStages; ++i) {
+    c[i] = T::c[i];
+    b[i] = T::b[i];
+    for (int j = 0; j < T::kStages; ++j) a[4 * i + j] = T::a[i][j];
+  }
+  return ButcherTablePtr(ARKodeButcherTable_Create(T::kStages, 4, 0, c, a, b, nullptr));
 }
 
 }  // namespace

@@ -15,8 +15,19 @@ struct ButcherTableDeleter {
 };
 using ButcherTablePtr = std::unique_ptr<ARKodeButcherTableMem, ButcherTableDeleter>;
 
-// Classical RK4 (Kutta 1901: c = (0, 1/2, 1/2, 1), b = (1/6, 1/3, 1/3, 1/6)), or ARKODE's
-// ARKODE_FEHLBERG_6_4_5 / ARKODE_CASH_KARP_6_4_5. Null if out of memory.
+// Classical RK4 (Kutta 1901), also as constants for the runtime's loop.
+struct ClassicalRk4 {
+  static constexpr int kStages = 4;
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double a[4][4] = {{0.0, 0.0, 0.0, 0.0},
+                                     {0.5, 0.0, 0.0, 0.0},
+                                     {0.0, 0.5, 0.0, 0.0},
+                                     {0.0, 0.0, 1.0, 0.0}};
+  static constexpr double b[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+};
+
+// ClassicalRk4, or ARKODE's ARKODE_FEHLBERG_6_4_5 / ARKODE_CASH_KARP_6_4_5. Null if out of
+// memory.
 ButcherTablePtr TableFor(IntegrationMethod method);
 
 }  // namespace vsl::rt::internal

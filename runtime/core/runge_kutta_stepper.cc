@@ -24,13 +24,15 @@ class RungeKuttaStepper : public Stepper {
       if (error) *error = "Building the Butcher table of the integration method failed.";
       return false;
     }
-    stages_ = table->stages;
-    a_.assign(static_cast<size_t>(stages_) * stages_, 0.0);
-    b_.assign(table->b, table->b + stages_);
-    c_.assign(table->c, table->c + stages_);
-    for (int i = 0; i < stages_; ++i)
-      for (int j = 0; j < i; ++j) a_[static_cast<size_t>(i) * stages_ + j] = table->A[i][j];
-    k_.assign(static_cast<size_t>(stages_) * kStates, 0.0);
+    classical_rk4_ = options_.method == IntegrationMethod::kRungeKutta4;
+    table_.stages = table->stages;
+    table_.a.assign(static_cast<size_t>(table_.stages) * table_.stages, 0.0);
+    table_.b.assign(table->b, table->b + table_.stages);
+    table_.c.assign(table->c, table->c + table_.stages);
+    for (int i = 0; i < table_.stages; ++i)
+      for (int j = 0; j < i; ++j)
+        table_.a[static_cast<size_t>(i) * table_.stages + j] = table->A[i][j];
+    k_.assign(static_cast<size_t>(table_.stages) * kStates, 0.0);
     for (int s = 0; s < kStates; ++s) {
       limit_[s] = StateLimit(options_.limits, Full(s));
       y_[s] = y0[Full(s)];
@@ -58,7 +60,9 @@ class RungeKuttaStepper : public Stepper {
       // Step times from the index, not by accumulation, so that they do not drift.
       const double t = start + static_cast<double>(i) * h;
       const double t_next = i + 1 == n ? tout : start + static_cast<double>(i + 1) * h;
-      if (!Step(t, t_next - t, message)) {
+      const bool ok = classical_rk4_ ? Step(Rk4Constants{}, t, t_next - t, message)
+                                     : Step(table_, t, t_next - t, message);
+      if (!ok) {
         *t_reached = t_;
         for (int k = 0; k < 12; ++k) y[k] = full_[k];
         return StepStatus::kDiverged;
@@ -78,26 +82,50 @@ class RungeKuttaStepper : public Stepper {
   }
 
  private:
+  // A Butcher table read at run time (Fehlberg, Cash-Karp) ...
+  struct RuntimeTable {
+    int stages = 0;
+    std::vector<double> a, b, c;  // a row by row, stages x stages
+    int Stages() const { return stages; }
+    double A(int i, int j) const { return a[static_cast<size_t>(i) * stages + j]; }
+    double B(int i) const { return b[i]; }
+    double C(int i) const { return c[i]; }
+  };
+  // ... and classical RK4's as constants, so that the compiler drops its zeros and unrolls
+  // its stages (the same numbers, so the same results: the tests compare with ARKODE).
+  struct Rk4Constants {
+    static constexpr int Stages() { return ClassicalRk4::kStages; }
+    static constexpr double A(int i, int j) { return ClassicalRk4::a[i][j]; }
+    static constexpr double B(int i) { return ClassicalRk4::b[i]; }
+    static constexpr double C(int i) { return ClassicalRk4::c[i]; }
+  };
+
   // One step from (t, y_) of length h; y_ and t_ are left unchanged if it fails.
-  bool Step(double t, double h, std::string* message) {
+  template <class Table>
+  bool Step(const Table& table, double t, double h, std::string* message) {
     double stage[kStates];
-    for (int i = 0; i < stages_; ++i) {
-      for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
-      for (int j = 0; j < i; ++j) {
-        const double ha = h * a_[static_cast<size_t>(i) * stages_ + j];
-        if (ha == 0.0) continue;  // most of RK4's table
-        const double* kj = &k_[static_cast<size_t>(j) * kStates];
-        for (int s = 0; s < kStates; ++s) stage[s] += ha * kj[s];
+    for (int i = 0; i < table.Stages(); ++i) {
+      // An explicit method's first stage is at y_ itself.
+      const double* at = y_;
+      if (i > 0) {
+        for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
+        for (int j = 0; j < i; ++j) {
+          if (table.A(i, j) == 0.0) continue;  // most of an explicit table
+          const double ha = h * table.A(i, j);
+          const double* kj = &k_[static_cast<size_t>(j) * kStates];
+          for (int s = 0; s < kStates; ++s) stage[s] += ha * kj[s];
+        }
+        at = stage;
       }
       ++rhs_evaluations_;
-      if (!Evaluate(t + c_[i] * h, stage, &k_[static_cast<size_t>(i) * kStates], message))
+      if (!Evaluate(t + table.C(i) * h, at, &k_[static_cast<size_t>(i) * kStates], message))
         return false;
     }
     double next[kStates];
     for (int s = 0; s < kStates; ++s) next[s] = y_[s];
-    for (int i = 0; i < stages_; ++i) {
-      const double hb = h * b_[i];
-      if (hb == 0.0) continue;
+    for (int i = 0; i < table.Stages(); ++i) {
+      if (table.B(i) == 0.0) continue;
+      const double hb = h * table.B(i);
       const double* ki = &k_[static_cast<size_t>(i) * kStates];
       for (int s = 0; s < kStates; ++s) next[s] += hb * ki[s];
     }
@@ -142,8 +170,9 @@ class RungeKuttaStepper : public Stepper {
 
   MotionEquations& equations_;
   const SimulationOptions options_;
-  int stages_ = 0;
-  std::vector<double> a_, b_, c_, k_;
+  RuntimeTable table_;
+  bool classical_rk4_ = false;
+  std::vector<double> k_;
   double y_[kStates] = {};
   double full_[12] = {};        // y_ in the 12-state, for Sample and the caller
   double limit_[kStates] = {};  // of each state
