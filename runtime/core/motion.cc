@@ -198,7 +198,7 @@ MotionEquations::MotionEquations(const MotionProblem& problem)
   for (int k = 0; k < 12; ++k) state18_[k] = y0[k];
 }
 
-void MotionEquations::PrepareInputs(double t) {
+inline void MotionEquations::PrepareInputs(double t) {
   if (problem_.control_law) problem_.control_law(t, state18_, inputs_.data());
   for (const auto& [slot, k] : state_slots_) inputs_[slot] = state18_[k];
   for (int slot : acceleration_slots_) inputs_[slot] = 0.0;
