@@ -218,6 +218,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     run.message = run.result.message;
     return run;
   }
+  run.samples.reserve(run.result.samples.size());
   for (const auto& s : run.result.samples) {
     man::Sample m;
     m.t_s = s.t;

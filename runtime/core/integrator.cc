@@ -145,6 +145,7 @@ SimulationResult Simulate(const MotionProblem& problem_in, const SimulationOptio
   equations.Sample(t0, problem.initial_state.data());
   if (!equations.Evaluate(t0, problem.initial_state.data(), ydot.data(), &error))
     return stop(SimulationStatus::kDiverged, error);
+  result.samples.reserve(static_cast<size_t>(n_samples) + 1);
   result.samples.push_back(MakeSample(t0, problem.initial_state.data(), equations));
 
   const double t_end = t0 + static_cast<double>(n_samples) * options.sample_interval;
