@@ -14,6 +14,7 @@ class CompiledForceModel : public rt::ForceModel {
   void Total(const double* in, const double* p, double* out) const override { v_.Total(in, p, out); }
   void PerInstance(const double* in, const double* p, double* out) const override { v_.PerInstance(in, p, out); }
   void Jacobian(const double* in, const double* p, double* out) const override { v_.Jacobian(in, p, out); }
+  TotalFunction total_function() const override { return v_.native_total(); }
   const CompiledVessel& vessel() const { return v_; }
 
  private:

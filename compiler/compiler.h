@@ -81,6 +81,9 @@ class CompiledVessel {
   // out[6 * jacobian_cols], row-major
   void Jacobian(const double* in, const double* p, double* out) const { Call(3, in, p, out); }
   bool interpreted() const { return !interpreters_.empty(); }
+  // Total as the native function itself, for callers that evaluate it in an inner loop;
+  // null when interpreted.
+  NativeFn native_total() const { return interpreted() ? nullptr : native_[0]; }
   // LLVM IR after O2 (empty when interpreted).
   const std::string& optimized_ir() const { return ir_; }
   // The unoptimised IR and the expression graph, for `vsl compile --emit`.

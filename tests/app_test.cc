@@ -84,6 +84,24 @@ TEST_CASE("the box floats at its analytic draught", "[app]") {
   CHECK(std::fabs(points[0].equilibrium.solution[0] - z) < 1e-9);
 }
 
+TEST_CASE("a compiled model hands out Total as its native function; an interpreted one does not",
+          "[app]") {
+  Loaded l = Load("models/examples/box.vsl", "heave");
+  const rt::ForceModel& model = *l.v->model;
+  REQUIRE(model.total_function() != nullptr);
+  std::vector<double> in(model.Info().input_names.size(), 0.0);
+  for (size_t i = 0; i < in.size(); ++i) in[i] = 0.1 * (i + 1);
+  double a[6], b[6];
+  model.Total(in.data(), model.Info().param_defaults.data(), a);
+  model.total_function()(in.data(), model.Info().param_defaults.data(), b);
+  for (int k = 0; k < 6; ++k) CHECK(a[k] == b[k]);
+  cli::LoadOptions interpreted;
+  interpreted.interpret = true;
+  auto v = cli::LoadVessel(*l.c, l.study->vessel, interpreted);
+  REQUIRE(v);
+  CHECK(v->model->total_function() == nullptr);
+}
+
 TEST_CASE("the released box oscillates with the analytic heave period", "[app]") {
   Loaded l = Load("models/examples/box.vsl", "heave");
   auto r = Simulate(l);

@@ -179,6 +179,7 @@ MotionEquations::MotionEquations(const MotionProblem& problem)
     : problem_(problem), model_(*problem.model) {
   const ForceModelInfo& info = model_.Info();
   slots_ = StateSlots::Of(info);
+  total_ = model_.total_function();
   inputs_ = problem.inputs;
   params_ = problem.params.empty() ? info.param_defaults : problem.params;
   cols_ = JacobianColumns(info);
@@ -329,7 +330,10 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
 
 inline bool MotionEquations::Force(double t, double* f, std::string* error) {
   PrepareInputs(t);
-  model_.Total(inputs_.data(), params_.data(), f);
+  if (total_)
+    total_(inputs_.data(), params_.data(), f);
+  else
+    model_.Total(inputs_.data(), params_.data(), f);
   // One test for the common case; the sum of finite forces is finite short of overflow.
   if (!std::isfinite(f[0] + f[1] + f[2] + f[3] + f[4] + f[5])) return NonFiniteForce(t, f, error);
   return true;

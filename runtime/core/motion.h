@@ -166,6 +166,7 @@ class MotionEquations {
 
   const MotionProblem& problem_;
   const ForceModel& model_;
+  ForceModel::TotalFunction total_ = nullptr;  // model_.total_function()
   StateSlots slots_;
   std::vector<double> inputs_, params_, jac_;
   int cols_ = 0;
