@@ -118,20 +118,20 @@ namespace {
   return true;
 }
 
-// The surge, sway and yaw rows, which are all a planar manoeuvre needs.
-inline void AddCentripetalHorizontal(const double* rb, double u, double v, double r, double* x,
-                                     double* y, double* n) {
-  const double m = rb[0], gx = rb[1], gy = rb[2];
-  const double rr = r * r;
-  *x -= m * (-r * v - gx * rr);
-  *y -= m * (r * u - gy * rr);
-  *n -= m * (gx * r * u + gy * r * v);
+// The surge, sway and yaw rows, which are all a planar manoeuvre needs: x -= m (-r v - xG r^2),
+// y -= m (r u - yG r^2), n -= m (xG r u + yG r v), with m xG and m yG given.
+inline void AddCentripetalHorizontal(double m, double m_xg, double m_yg, double u, double v,
+                                     double r, double* x, double* y, double* n) {
+  const double mr = m * r, rr = r * r;
+  *x += mr * v + m_xg * rr;
+  *y -= mr * u - m_yg * rr;
+  *n -= (m_xg * u + m_yg * v) * r;
 }
 
 inline void AddCentripetalPlanar(const double* rb, double u, double v, double r, double* out) {
   const double m = rb[0], gz = rb[3];
   const double* I = rb + 4;
-  AddCentripetalHorizontal(rb, u, v, r, &out[0], &out[1], &out[5]);
+  AddCentripetalHorizontal(m, m * rb[1], m * rb[2], u, v, r, &out[0], &out[1], &out[5]);
   out[3] -= -r * (I[5] * r) - m * gz * r * u;
   out[4] -= r * (I[2] * r) - m * gz * r * v;
 }
@@ -325,6 +325,14 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
     lu_.Solve(e);
     for (int i = 0; i < nfree_; ++i) inverse_[free_[i]][free_[j]] = e[i];
   }
+  static constexpr int kHorizontal[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      planar_block_.inverse[i][j] = inverse_[kHorizontal[i]][kHorizontal[j]];
+  planar_block_.centripetal = problem_.rigid_body_centripetal;
+  planar_block_.m = rigid_body_[0];
+  planar_block_.m_xg = rigid_body_[0] * rigid_body_[1];
+  planar_block_.m_yg = rigid_body_[0] * rigid_body_[2];
   return true;
 }
 
@@ -343,13 +351,13 @@ inline bool MotionEquations::PlanarAccelerations(double t, const double* f, doub
                                                  std::string* error) {
   const double u = state18_[kU], v = state18_[kV], r = state18_[kR];
   double x = f[0], y = f[1], n = f[5];
-  if (problem_.rigid_body_centripetal) AddCentripetalHorizontal(rigid_body_, u, v, r, &x, &y, &n);
+  const PlanarBlock& p = planar_block_;
+  if (p.centripetal) AddCentripetalHorizontal(p.m, p.m_xg, p.m_yg, u, v, r, &x, &y, &n);
   // The heave, roll and pitch rows and columns of the inverse are zero; leaving their terms
   // out changes no bit of the sums of the general path.
-  const double(&a)[6][6] = inverse_;
-  const double acc[3] = {a[0][0] * x + a[0][1] * y + a[0][5] * n,
-                         a[1][0] * x + a[1][1] * y + a[1][5] * n,
-                         a[5][0] * x + a[5][1] * y + a[5][5] * n};
+  const double acc[3] = {p.inverse[0][0] * x + p.inverse[0][1] * y + p.inverse[0][2] * n,
+                         p.inverse[1][0] * x + p.inverse[1][1] * y + p.inverse[1][2] * n,
+                         p.inverse[2][0] * x + p.inverse[2][1] * y + p.inverse[2][2] * n};
   static constexpr int kDofs[3] = {0, 1, 5};
   if (!std::isfinite(acc[0] + acc[1] + acc[2]) && !NonFiniteAcceleration(t, acc, kDofs, 3, error))
     return false;

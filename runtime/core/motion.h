@@ -177,6 +177,14 @@ class MotionEquations {
   // (M + A)^-1 on the free block, zero elsewhere, for AddedMassUpdate::kOnce.
   double inverse_[6][6] = {};
   double rigid_body_[13] = {};  // m, CG, I_O (row by row), for the centripetal terms
+  // What PlanarAccelerations needs, together: the surge, sway, yaw block of inverse_, and the
+  // mass and its moments for the horizontal centripetal terms.
+  struct PlanarBlock {
+    double inverse[3][3] = {};
+    double m = 0.0, m_xg = 0.0, m_yg = 0.0;
+    bool centripetal = true;
+  };
+  PlanarBlock planar_block_;
   // (input slot, state index) of the states the model reads, and the slots of udot..rdot.
   std::vector<std::pair<int, int>> state_slots_;
   std::vector<int> acceleration_slots_;
