@@ -118,6 +118,10 @@ class ArkodeStepper : public Stepper {
            Call("ERKStepSetPostprocessStepFn", ERKStepSetPostprocessStepFn(mem, &PostStep), error);
   }
 
+  bool EvaluateAtSample(double t, const double* y, double* ydot, std::string* message) override {
+    return data_.equations->Evaluate(t, y, ydot, message);
+  }
+
   StepStatus AdvanceTo(double tout, double* y, double* t_reached, std::string* message) override {
     // Fixed steps stop exactly at every sample (the last step before it is shortened only if
     // the step does not divide the interval).

@@ -178,7 +178,7 @@ SimulationResult Simulate(const MotionProblem& problem_in, const SimulationOptio
     // The steppers have checked every step; the sample is checked again because a stepper
     // may return at tout after a step that ended exactly there.
     error = CheckState(reached, y.data(), options.limits);
-    if (error.empty()) equations.Evaluate(reached, y.data(), ydot.data(), &error);
+    if (error.empty()) stepper->EvaluateAtSample(reached, y.data(), ydot.data(), &error);
     if (!error.empty()) {
       result.status = SimulationStatus::kDiverged;
       result.message = error + fmt::format(

@@ -1,6 +1,7 @@
 #include "runtime/core/runge_kutta_stepper.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -73,6 +74,16 @@ class RungeKuttaStepper : public Stepper {
     return StepStatus::kOk;
   }
 
+  bool EvaluateAtSample(double t, const double* y, double* ydot, std::string* message) override {
+    if (!equations_.Evaluate(t, y, ydot, message)) return false;
+    // The next step starts here, after the same sampled control: its first stage is this
+    // evaluation (EvaluatePlanar and Evaluate give the same bits).
+    ++rhs_evaluations_;
+    for (int s = 0; s < kStates; ++s) k_[s] = ydot[Full(s)];
+    first_stage_t_ = t;
+    return true;
+  }
+
   bool Statistics(long* steps, long* rhs_evaluations, long* error_test_failures,
                   std::string*) const override {
     *steps = steps_;
@@ -105,8 +116,10 @@ class RungeKuttaStepper : public Stepper {
   bool Step(const Table& table, double t, double h, std::string* message) {
     double stage[kStates];
     for (int i = 0; i < table.Stages(); ++i) {
-      // An explicit method's first stage is at y_ itself.
+      // An explicit method's first stage is at y_ itself, and may have been evaluated there
+      // for a sample already.
       const double* at = y_;
+      if (i == 0 && t == first_stage_t_) continue;
       if (i > 0) {
         for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
         for (int j = 0; j < i; ++j) {
@@ -141,6 +154,7 @@ class RungeKuttaStepper : public Stepper {
       full_[Full(s)] = next[s];
     }
     t_ = t + h;
+    first_stage_t_ = std::numeric_limits<double>::quiet_NaN();
     ++steps_;
     equations_.Sample(t_, full_);
     return true;
@@ -177,6 +191,8 @@ class RungeKuttaStepper : public Stepper {
   double full_[12] = {};        // y_ in the 12-state, for Sample and the caller
   double limit_[kStates] = {};  // of each state
   double t_ = 0.0;
+  // The time at which k_'s first stage holds the derivative at (t_, y_); NaN when it does not.
+  double first_stage_t_ = std::numeric_limits<double>::quiet_NaN();
   long steps_ = 0, rhs_evaluations_ = 0;
 };
 

@@ -26,6 +26,11 @@ class Stepper {
   // time the stepper got to and *message a sentence for the user.
   virtual StepStatus AdvanceTo(double tout, double* y, double* t_reached,
                                std::string* message) = 0;
+  // The right-hand side at the point the last AdvanceTo reached (t_reached and y), for the
+  // sample taken there. The fixed-step loop keeps it as the first stage of its next step,
+  // which is the same evaluation.
+  virtual bool EvaluateAtSample(double t, const double* y, double* ydot,
+                                std::string* message) = 0;
   // Internal steps, right-hand-side evaluations and rejected steps so far.
   virtual bool Statistics(long* steps, long* rhs_evaluations, long* error_test_failures,
                           std::string* error) const = 0;
