@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -95,6 +96,7 @@ class RungeKuttaStepper : public Stepper {
  private:
   // A Butcher table read at run time (Fehlberg, Cash-Karp) ...
   struct RuntimeTable {
+    static constexpr bool kConstant = false;
     int stages = 0;
     std::vector<double> a, b, c;  // a row by row, stages x stages
     int Stages() const { return stages; }
@@ -105,21 +107,38 @@ class RungeKuttaStepper : public Stepper {
   // ... and classical RK4's as constants, so that the compiler drops its zeros and unrolls
   // its stages (the same numbers, so the same results: the tests compare with ARKODE).
   struct Rk4Constants {
+    static constexpr bool kConstant = true;
     static constexpr int Stages() { return ClassicalRk4::kStages; }
     static constexpr double A(int i, int j) { return ClassicalRk4::a[i][j]; }
     static constexpr double B(int i) { return ClassicalRk4::b[i]; }
     static constexpr double C(int i) { return ClassicalRk4::c[i]; }
   };
 
+  // body(i) for the stages i in order while it returns true; false if one returned false.
+  // For the constant table i is a compile-time constant, so the stages unroll and the zeros
+  // of the table drop out.
+  template <class Table, class Body>
+  static bool ForEachStage(const Table& table, Body&& body) {
+    if constexpr (Table::kConstant) {
+      return [&]<int... I>(std::integer_sequence<int, I...>) {
+        return (body(std::integral_constant<int, I>{}) && ...);
+      }(std::make_integer_sequence<int, Table::Stages()>{});
+    } else {
+      for (int i = 0; i < table.Stages(); ++i)
+        if (!body(i)) return false;
+      return true;
+    }
+  }
+
   // One step from (t, y_) of length h; y_ and t_ are left unchanged if it fails.
   template <class Table>
   bool Step(const Table& table, double t, double h, std::string* message) {
     double stage[kStates];
-    for (int i = 0; i < table.Stages(); ++i) {
+    const bool evaluated = ForEachStage(table, [&](auto i) {
       // An explicit method's first stage is at y_ itself, and may have been evaluated there
       // for a sample already.
       const double* at = y_;
-      if (i == 0 && t == first_stage_t_) continue;
+      if (i == 0 && t == first_stage_t_) return true;
       if (i > 0) {
         for (int s = 0; s < kStates; ++s) stage[s] = y_[s];
         for (int j = 0; j < i; ++j) {
@@ -131,17 +150,18 @@ class RungeKuttaStepper : public Stepper {
         at = stage;
       }
       ++rhs_evaluations_;
-      if (!Evaluate(t + table.C(i) * h, at, &k_[static_cast<size_t>(i) * kStates], message))
-        return false;
-    }
+      return Evaluate(t + table.C(i) * h, at, &k_[static_cast<size_t>(i) * kStates], message);
+    });
+    if (!evaluated) return false;
     double next[kStates];
     for (int s = 0; s < kStates; ++s) next[s] = y_[s];
-    for (int i = 0; i < table.Stages(); ++i) {
-      if (table.B(i) == 0.0) continue;
+    ForEachStage(table, [&](auto i) {
+      if (table.B(i) == 0.0) return true;
       const double hb = h * table.B(i);
       const double* ki = &k_[static_cast<size_t>(i) * kStates];
       for (int s = 0; s < kStates; ++s) next[s] += hb * ki[s];
-    }
+      return true;
+    });
     if (!StateAcceptable(next)) {
       double full[12];
       for (int k = 0; k < 12; ++k) full[k] = full_[k];
