@@ -196,15 +196,19 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
       }
     }
   };
-  mp.control_law = [&](double t, const double* s, double* in) {
-    if (steering) in[rudder_slot] = steering->Held(t);
-    if (!laws.empty()) {
+  if (laws.empty() && steering) {
+    // The usual manoeuvre: only the rudder, in a closure of its own (it runs at every stage).
+    man::Steering* gear = steering.get();
+    mp.control_law = [gear, rudder_slot](double t, const double*, double* in) { in[rudder_slot] = gear->Held(t); };
+  } else if (!laws.empty()) {
+    mp.control_law = [&](double t, const double* s, double* in) {
+      if (steering) in[rudder_slot] = steering->Held(t);
       std::copy(in, in + f.inputs.size(), law_inputs.begin());
       for (auto [slot, k] : state_slots) law_inputs[slot] = s[k];
       law_inputs.back() = t;
       for (size_t i = 0; i < laws.size(); ++i) laws[i]->Run(law_inputs.data(), nullptr, &in[plan.laws[i].slot]);
-    }
-  };
+    };
+  }
   rt::SimulationOptions simulation = plan.simulation;
   // The rudder order is decided once per step (a zero-order hold), so an adaptive run that
   // follows one must not step longer than the steering gear takes to move about a degree:

@@ -24,7 +24,7 @@ void Steering::Sample(double t_s, double psi_rad, double r_rad_s) {
   // A sample at the time of the last one decides again (the hold it replaces lasted no time).
   if (hold_.valid && t_s > hold_.t_s) previous_ = hold_;
   const Hold last = hold_;
-  Update(t_s, psi_rad, r_rad_s, rudder);
+  last_order_rad_ = rudder_.ClampOrder(order_->Command(t_s, psi_rad, r_rad_s));
   // A decision the order dates between the samples (a zig-zag's heading check) has been in
   // force since then: the servo is where it would be had it followed the new order from that
   // moment, not a whole step late. The motion of the step just taken is not redone.
