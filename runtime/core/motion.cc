@@ -393,13 +393,21 @@ bool MotionEquations::EvaluateStates(double t, const double* y_in, double* ydot,
   } else {
     for (int k = 0; k < 12; ++k) state18_[k] = y_in[k];
   }
-  const double* y = state18_;
   double f[6];
   if (!Force(t, f, error)) return false;
-  const bool every = problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation;
   if constexpr (kPlanar) {
-    if (!every) return PlanarAccelerations(t, f, ydot, error);
+    if (problem_.added_mass_update == AddedMassUpdate::kOnce)
+      return PlanarAccelerations(t, f, ydot, error);
   }
+  return Accelerations<kPlanar>(t, f, ydot, error);
+}
+
+// Out of line: the planar evaluation's usual path above then needs no frame for this one.
+template <bool kPlanar>
+[[gnu::noinline]] bool MotionEquations::Accelerations(double t, const double* f, double* ydot,
+                                                      std::string* error) {
+  const double* y = state18_;
+  const bool every = problem_.added_mass_update == AddedMassUpdate::kEveryEvaluation;
   if (every && !ComputeAddedMass(t, error)) return false;
 
   double rhs[6] = {f[0], f[1], f[2], f[3], f[4], f[5]};

@@ -159,7 +159,10 @@ class MotionEquations {
   void PrepareInputs(double t);
   // The model's force F0 at t and state18_, checked finite.
   bool Force(double t, double* f, std::string* error);
-  // The rest of EvaluatePlanar with constant added mass: accelerations and derivatives.
+  // The rest of EvaluateStates after the force: accelerations and derivatives, in general and
+  // for EvaluatePlanar with constant added mass.
+  template <bool kPlanar>
+  bool Accelerations(double t, const double* f, double* ydot, std::string* error);
   bool PlanarAccelerations(double t, const double* f, double* ydot, std::string* error);
   bool ComputeAddedMass(double t, std::string* error);
   bool FactorFreeBlock();
