@@ -7,7 +7,7 @@
 
 namespace vsl::cli {
 
-class CompiledForceModel : public rt::ForceModel {
+class CompiledForceModel final : public rt::ForceModel {
  public:
   explicit CompiledForceModel(const CompiledVessel& vessel);
   const rt::ForceModelInfo& Info() const override { return info_; }

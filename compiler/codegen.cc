@@ -1,5 +1,6 @@
 #include "compiler/codegen.h"
 
+#include <cassert>
 #include <map>
 
 #include "llvm/IR/IRBuilder.h"
@@ -52,6 +53,8 @@ class Emitter {
     auto A = [&](int k) {
       if (!v[k]) {
         const Node& leaf = g_.node(k);
+        // Only leaves are left for later; every other node precedes its users in the cone.
+        assert(leaf.op == Op::kInput || leaf.op == Op::kParam);
         v[k] = Load(leaf.op == Op::kInput ? in : par, leaf.index);
       }
       return v[k];

@@ -49,8 +49,8 @@ class ForceModel {
   virtual void Jacobian(const double* inputs, const double* params, double* out) const = 0;
 
   // Total as a plain function, when the model is one (compiled code): the equations of motion
-  // call it directly at every evaluation, without the virtual call and the adapter's. Null
-  // when there is none; Total is then used.
+  // call it directly at every evaluation, without the virtual call and the adapter's. It must
+  // compute exactly what Total does. Null when there is none; Total is then used.
   using TotalFunction = void (*)(const double* inputs, const double* params, double* out);
   virtual TotalFunction total_function() const { return nullptr; }
 };

@@ -89,7 +89,9 @@ struct SimulationResult {
   std::vector<SimulationSample> samples;
   double end_time = 0.0;      // time reached (last good time when stopped early)
   long steps = 0;             // internal steps taken
-  long rhs_evaluations = 0;   // force evaluations by the stepper
+  // Force evaluations by the stepper; the one at each sample is not among them, though the
+  // fixed-step loop uses it as the first stage of the step that follows.
+  long rhs_evaluations = 0;
   long error_test_failures = 0;
   bool ok() const { return status == SimulationStatus::kCompleted; }
 };

@@ -86,13 +86,8 @@ bool MotionProblem::IsValid(std::string* error) const {
 
 namespace {
 
-// c(nu) of motion.h, written out in scalars (it runs at every force evaluation, where Eigen's
-// temporaries for five cross products cost more than the arithmetic). rb = (m, xG, yG, zG,
-// then I_O row by row); c is added to *out with a minus sign, i.e. out += f_cp.
-// The horizontal-plane manoeuvre (roll and pitch rates zero): the general terms below with
-// p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
 // The messages of EvaluateStates, out of line so that the hot path stays small enough to be
-// inlined: false, with the first non-finite value of values[0..n) named in *error.
+// inlined: false, with the first non-finite force component named in *error.
 [[gnu::cold, gnu::noinline]] bool NonFiniteForce(double t, const double* f, std::string* error) {
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(f[i])) {
@@ -104,7 +99,7 @@ namespace {
   return true;  // the sum overflowed; every component is finite
 }
 
-// acc[i] is the acceleration of DOF dofs[i].
+// Likewise for the accelerations: acc[i] is the acceleration of DOF dofs[i], i < n.
 [[gnu::cold, gnu::noinline]] bool NonFiniteAcceleration(double t, const double* acc,
                                                         const int* dofs, int n,
                                                         std::string* error) {
@@ -128,6 +123,8 @@ inline void AddCentripetalHorizontal(double m, double m_xg, double m_yg, double 
   *n -= (m_xg * u + m_yg * v) * r;
 }
 
+// The horizontal-plane manoeuvre (roll and pitch rates zero): the general terms below with
+// p = q = 0, without the products that vanish. I_O's last column is I[2], I[5], I[8].
 inline void AddCentripetalPlanar(const double* rb, double u, double v, double r, double* out) {
   const double m = rb[0], gz = rb[3];
   const double* I = rb + 4;
@@ -136,6 +133,9 @@ inline void AddCentripetalPlanar(const double* rb, double u, double v, double r,
   out[4] -= r * (I[2] * r) - m * gz * r * v;
 }
 
+// c(nu) of motion.h, written out in scalars (it runs at every force evaluation, where Eigen's
+// temporaries for five cross products cost more than the arithmetic). rb = (m, xG, yG, zG,
+// then I_O row by row); c is added to *out with a minus sign, i.e. out += f_cp.
 inline void AddCentripetal(const double* rb, const double* nu, double* out) {
   const double u = nu[0], v = nu[1], p = nu[3], q = nu[4], r = nu[5];
   if (p == 0.0 && q == 0.0) return AddCentripetalPlanar(rb, u, v, r, out);
@@ -325,10 +325,9 @@ bool MotionEquations::Initialize(double t0, std::string* error) {
     lu_.Solve(e);
     for (int i = 0; i < nfree_; ++i) inverse_[free_[i]][free_[j]] = e[i];
   }
-  static constexpr int kHorizontal[3] = {0, 1, 5};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      planar_block_.inverse[i][j] = inverse_[kHorizontal[i]][kHorizontal[j]];
+      planar_block_.inverse[i][j] = inverse_[kPlanarDofs[i]][kPlanarDofs[j]];
   planar_block_.centripetal = problem_.rigid_body_centripetal;
   planar_block_.m = rigid_body_[0];
   planar_block_.m_xg = rigid_body_[0] * rigid_body_[1];
@@ -354,12 +353,12 @@ inline bool MotionEquations::PlanarAccelerations(double t, const double* f, doub
   const PlanarBlock& p = planar_block_;
   if (p.centripetal) AddCentripetalHorizontal(p.m, p.m_xg, p.m_yg, u, v, r, &x, &y, &n);
   // The heave, roll and pitch rows and columns of the inverse are zero; leaving their terms
-  // out changes no bit of the sums of the general path.
+  // out gives the sums of the general path, up to the sign of a zero.
   const double acc[3] = {p.inverse[0][0] * x + p.inverse[0][1] * y + p.inverse[0][2] * n,
                          p.inverse[1][0] * x + p.inverse[1][1] * y + p.inverse[1][2] * n,
                          p.inverse[2][0] * x + p.inverse[2][1] * y + p.inverse[2][2] * n};
-  static constexpr int kDofs[3] = {0, 1, 5};
-  if (!std::isfinite(acc[0] + acc[1] + acc[2]) && !NonFiniteAcceleration(t, acc, kDofs, 3, error))
+  if (!std::isfinite(acc[0] + acc[1] + acc[2]) &&
+      !NonFiniteAcceleration(t, acc, kPlanarDofs.data(), 3, error))
     return false;
   state18_[kUdot] = acc[0];
   state18_[kVdot] = acc[1];
@@ -442,7 +441,7 @@ template <bool kPlanar>
       !NonFiniteAcceleration(t, acc, kDofs, 6, error))
     return false;
   if constexpr (kPlanar) {
-    for (int i : {0, 1, 5}) state18_[12 + i] = acc[i];  // the held ones stay zero
+    for (int i : kPlanarDofs) state18_[12 + i] = acc[i];  // the held ones stay zero
   } else {
     for (int k = 0; k < 6; ++k) state18_[12 + k] = acc[k];
   }

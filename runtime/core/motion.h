@@ -115,14 +115,11 @@ class MotionEquations {
   // these six states move. A stepper may then carry just them, half the work of all 12 for
   // the same numbers (EvaluatePlanar is Evaluate with the held states left out).
   static constexpr std::array<int, 6> kPlanarStates = {kX, kY, kPsi, kU, kV, kR};
+  static constexpr std::array<int, 3> kPlanarDofs = {0, 1, 5};  // surge, sway, yaw
   bool planar() const { return planar_; }
-  // y[6] -> ydot[6] in the order of kPlanarStates; only when planar().
+  // y[6] -> ydot[6] in the order of kPlanarStates; only when planar(). The held states are
+  // their initial values (so a caller mixing Evaluate and EvaluatePlanar passes them so).
   bool EvaluatePlanar(double t, const double* y6, double* ydot6, std::string* error);
-  // The 12-state of a planar one: the held states at their initial values.
-  void ExpandPlanar(const double* y6, double* y12) const {
-    for (int k = 0; k < 12; ++k) y12[k] = problem_.initial_state[k];
-    for (int i = 0; i < 6; ++i) y12[kPlanarStates[i]] = y6[i];
-  }
 
   // Runs the problem's sampled control, if any, at an accepted state y[12].
   void Sample(double t, const double* y) {
@@ -159,10 +156,11 @@ class MotionEquations {
   void PrepareInputs(double t);
   // The model's force F0 at t and state18_, checked finite.
   bool Force(double t, double* f, std::string* error);
-  // The rest of EvaluateStates after the force: accelerations and derivatives, in general and
-  // for EvaluatePlanar with constant added mass.
+  // The rest of EvaluateStates after the force: accelerations and derivatives. The general
+  // path (every case but one) ...
   template <bool kPlanar>
   bool Accelerations(double t, const double* f, double* ydot, std::string* error);
+  // ... and EvaluatePlanar's with constant added mass.
   bool PlanarAccelerations(double t, const double* f, double* ydot, std::string* error);
   bool ComputeAddedMass(double t, std::string* error);
   bool FactorFreeBlock();
@@ -180,8 +178,9 @@ class MotionEquations {
   // (M + A)^-1 on the free block, zero elsewhere, for AddedMassUpdate::kOnce.
   double inverse_[6][6] = {};
   double rigid_body_[13] = {};  // m, CG, I_O (row by row), for the centripetal terms
-  // What PlanarAccelerations needs, together: the surge, sway, yaw block of inverse_, and the
-  // mass and its moments for the horizontal centripetal terms.
+  // What PlanarAccelerations needs, together in a few cache lines: the surge, sway, yaw block
+  // of inverse_, and the mass and its moments (from rigid_body_) for the horizontal
+  // centripetal terms.
   struct PlanarBlock {
     double inverse[3][3] = {};
     double m = 0.0, m_xg = 0.0, m_yg = 0.0;
@@ -194,8 +193,9 @@ class MotionEquations {
   long evaluations_ = 0;
   bool planar_ = false;
   // Eq. (1)'s 18-state of the latest evaluation or sample: the state and the accelerations.
-  // What the control laws see; EvaluatePlanar writes only its six states into it (the held
-  // ones keep their initial values).
+  // What the control laws see. EvaluatePlanar writes only its six states into it; the held
+  // ones stay as written by the constructor (their initial values), which every 12-state
+  // Evaluate of a planar problem passes again.
   double state18_[18] = {};
 };
 

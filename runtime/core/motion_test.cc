@@ -177,13 +177,11 @@ TEST_CASE("A planar manoeuvre's six states give the same derivatives as all twel
     REQUIRE(eqm.Initialize(0.0, &error));
     std::array<double, 12> ydot{};
     REQUIRE(eqm.Evaluate(0.0, p.initial_state.data(), ydot.data(), &error));
-    double y6[6], ydot6[6], y12[12];
+    double y6[6], ydot6[6];
     for (int i = 0; i < 6; ++i) y6[i] = p.initial_state[MotionEquations::kPlanarStates[i]];
     REQUIRE(eqm.EvaluatePlanar(0.0, y6, ydot6, &error));
     for (int i = 0; i < 6; ++i) CHECK(ydot6[i] == ydot[MotionEquations::kPlanarStates[i]]);
     for (int k : {kZ, kPhi, kTheta, kW, kP, kQ}) CHECK(ydot[k] == 0.0);
-    eqm.ExpandPlanar(y6, y12);
-    for (int k = 0; k < 12; ++k) CHECK(y12[k] == p.initial_state[k]);
   }
   // Not planar: a free heave, or a roll rate that moves the heel.
   p.free_dofs = DofMask{true, true, true, false, false, true};

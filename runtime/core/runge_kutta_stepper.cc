@@ -78,8 +78,12 @@ class RungeKuttaStepper : public Stepper {
   bool EvaluateAtSample(double t, const double* y, double* ydot, std::string* message) override {
     if (!equations_.Evaluate(t, y, ydot, message)) return false;
     // The next step starts here, after the same sampled control: its first stage is this
-    // evaluation (EvaluatePlanar and Evaluate give the same bits).
-    ++rhs_evaluations_;
+    // evaluation (EvaluatePlanar and Evaluate agree up to the sign of a zero). A control law
+    // that reads the accelerations sees, at that stage, those of the last stage before, as at
+    // every other step; before the reuse a sample's steps saw the sample's own.
+    bool here = t == t_;
+    for (int k = 0; k < 12; ++k) here = here && y[k] == full_[k];
+    if (!here) return true;
     for (int s = 0; s < kStates; ++s) k_[s] = ydot[Full(s)];
     first_stage_t_ = t;
     return true;

@@ -28,7 +28,7 @@ class Stepper {
                                std::string* message) = 0;
   // The right-hand side at the point the last AdvanceTo reached (t_reached and y), for the
   // sample taken there. The fixed-step loop keeps it as the first stage of its next step,
-  // which is the same evaluation.
+  // which is the same evaluation; it is not counted among the stepper's evaluations.
   virtual bool EvaluateAtSample(double t, const double* y, double* ydot,
                                 std::string* message) = 0;
   // Internal steps, right-hand-side evaluations and rejected steps so far.

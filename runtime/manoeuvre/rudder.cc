@@ -101,9 +101,13 @@ double Rudder::Advance(double delta_rad, double command_rad, double dt_s) const 
   }
   remaining_gap *= decay;
   const double next = target - std::copysign(remaining_gap, error);
-  // An ulp from the order the approach stalls in rounding (0.9 ulp rounds back to 1 ulp), and
-  // the rudder would never arrive; the exact response is then within an ulp of the order.
-  return next == delta_rad ? target : next;
+  // A few ulps from the order the approach stalls in rounding (with 0.1 s steps and T = 1 s,
+  // 0.9 ulp rounds back to 1 ulp) and the rudder would never arrive. Where no progress is
+  // made that close (1e-12 rad, above the stall of any step longer than 1e-4 s), the exact
+  // response is as near the order as this value is; further out a step too short to move
+  // the rudder just leaves it.
+  if (next == delta_rad && gap <= 1e-12) return target;
+  return next;
 }
 
 }  // namespace vsl::rt::manoeuvre

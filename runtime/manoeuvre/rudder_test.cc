@@ -69,6 +69,9 @@ TEST_CASE("the servo arrives at its order instead of stalling an ulp short", "[r
     for (int step = 0; step < 600; ++step) delta = rudder.Advance(delta, -order, 0.1);
     CHECK(delta == -order);
   }
+  // A step too short to move the rudder leaves it where it is, far from the order.
+  CHECK(rudder.Advance(0.30, 0.35, 1e-16) == 0.30);
+  CHECK(rudder.Advance(0.30, 0.35, 1e-15) > 0.30);
 }
 
 TEST_CASE("the Mariner servo's closed form matches integrating its rate", "[rudder]") {

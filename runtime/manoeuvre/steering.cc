@@ -14,8 +14,12 @@ std::unique_ptr<Steering> Steering::Create(std::unique_ptr<RudderOrder> order,
   return std::make_unique<Steering>(std::move(order), rudder);
 }
 
-RudderResponse Steering::Update(double t_s, double psi_rad, double r_rad_s, double rudder_rad) {
+void Steering::DecideOrder(double t_s, double psi_rad, double r_rad_s) {
   last_order_rad_ = rudder_.ClampOrder(order_->Command(t_s, psi_rad, r_rad_s));
+}
+
+RudderResponse Steering::Update(double t_s, double psi_rad, double r_rad_s, double rudder_rad) {
+  DecideOrder(t_s, psi_rad, r_rad_s);
   return {last_order_rad_, rudder_rad, rudder_.Rate(rudder_rad, last_order_rad_)};
 }
 
@@ -24,7 +28,7 @@ void Steering::Sample(double t_s, double psi_rad, double r_rad_s) {
   // A sample at the time of the last one decides again (the hold it replaces lasted no time).
   if (hold_.valid && t_s > hold_.t_s) previous_ = hold_;
   const Hold last = hold_;
-  last_order_rad_ = rudder_.ClampOrder(order_->Command(t_s, psi_rad, r_rad_s));
+  DecideOrder(t_s, psi_rad, r_rad_s);
   // A decision the order dates between the samples (a zig-zag's heading check) has been in
   // force since then: the servo is where it would be had it followed the new order from that
   // moment, not a whole step late. The motion of the step just taken is not redone.

@@ -93,6 +93,9 @@ class Steering {
       : order_(std::move(order)), rudder_(rudder) {}
 
  private:
+  // last_order_rad_ from the order law at (t, psi, r), clamped to the angle limit.
+  void DecideOrder(double t_s, double psi_rad, double r_rad_s);
+
   std::unique_ptr<RudderOrder> order_;
   Rudder rudder_;
   double last_order_rad_ = 0.0;
