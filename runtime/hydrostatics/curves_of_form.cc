@@ -162,7 +162,13 @@ std::string CurvesOfFormSvg(const Table& table, const std::vector<std::string>& 
   }
   const std::size_t cols = 3;
   const std::size_t rows = (q.size() + cols - 1) / cols;
-  const double pw = 330, ph = 240, header = 36;
+  const double pw = 330, ph = 240;
+  // Several cases share one legend under the title, in the colours of every panel.
+  std::vector<plot::LegendEntry> legend;
+  if (cases.size() > 1)
+    for (size_t k = 0; k < cases.size(); ++k)
+      legend.push_back({fmt::format("heel {:g}, trim {:g}", cases[k].first, cases[k].second),
+                        plot::PaletteColor(k)});
   std::vector<plot::SvgPlot> panels;
   for (size_t i = 0; i < q.size(); ++i) {
     plot::SvgPlot::Options o;
@@ -171,12 +177,14 @@ std::string CurvesOfFormSvg(const Table& table, const std::vector<std::string>& 
     o.y_label = AxisLabel(q[i]);
     o.width_px = pw;
     o.height_px = ph;
-    o.legend = i == 0 && cases.size() > 1;  // one legend serves the sheet
+    o.legend = false;
     o.id = fmt::format("panel-{}", i);
     plot::SvgPlot panel(o);
-    for (const auto& c : cases) {
+    for (size_t k = 0; k < cases.size(); ++k) {
+      const auto& c = cases[k];
       plot::SvgPlot::Series s;
       s.name = fmt::format("heel {:g}, trim {:g}", c.first, c.second);
+      s.color = plot::PaletteColor(k);
       for (size_t r = 0; r < table.rows.size(); ++r) {
         if (table.At(r, "heel_deg") != c.first || table.At(r, "trim_deg") != c.second) continue;
         s.x.push_back(table.At(r, "draft_m"));
@@ -186,25 +194,13 @@ std::string CurvesOfFormSvg(const Table& table, const std::vector<std::string>& 
     }
     panels.push_back(std::move(panel));
   }
-  // A legend that finds no free corner goes to the right of its panel: the panel's column
-  // widens by as much, so that it covers none of the next column.
-  std::vector<double> column_left(cols + 1, 0.0);
-  {
-    std::vector<double> width(cols, pw);
-    for (size_t i = 0; i < panels.size(); ++i) {
-      std::string unused, error;
-      double used = pw;
-      if (panels[i].RenderGroup(0, 0, &unused, &used, &error)) {
-        width[i % cols] = std::max(width[i % cols], used);
-      }
-    }
-    for (size_t c = 0; c < cols; ++c) column_left[c + 1] = column_left[c] + width[c];
-  }
+  const double width = pw * cols;
   std::string body = fmt::format("<text x=\"{:.0f}\" y=\"24\" text-anchor=\"middle\" "
                                  "font-size=\"16\" font-weight=\"bold\">{}</text>\n",
-                                 column_left[cols] / 2, plot::SvgEscape(title));
+                                 width / 2, plot::SvgEscape(title));
+  const double header = 36 + plot::RenderLegendRows(legend, 0, 32, width, &body);
   for (size_t i = 0; i < panels.size(); ++i) {
-    const double left = column_left[i % cols], top = header + ph * (i / cols);
+    const double left = pw * (i % cols), top = header + ph * (i / cols);
     std::string error;
     if (!panels[i].RenderGroup(left, top, &body, nullptr, &error)) {
       // One quantity without values (e.g. a column the table lacks) leaves a note in its cell
@@ -213,7 +209,7 @@ std::string CurvesOfFormSvg(const Table& table, const std::vector<std::string>& 
                           left + 16, top + ph / 2, plot::SvgEscape(error));
     }
   }
-  return plot::SvgDocument(column_left[cols], header + ph * rows, body);
+  return plot::SvgDocument(width, header + ph * rows, body);
 }
 
 }  // namespace vsl::hydro

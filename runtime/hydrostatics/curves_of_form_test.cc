@@ -51,6 +51,10 @@ TEST_CASE("curves of form: rows over draught, heel and trim with unit-carrying k
   CHECK(svg.find("KM_T (m)") != std::string::npos);
   CHECK(svg.find("draught (m)") != std::string::npos);
   CHECK(svg.find("heel 10, trim 0.5") != std::string::npos);  // legend
+  // One legend under the title for the sheet: no panel gives up room, the sheet is three
+  // panels wide.
+  CHECK(svg.find("<g class=\"legend\">") == svg.rfind("<g class=\"legend\">"));
+  CHECK(svg.find("width=\"990\"") != std::string::npos);
   // A quantity the table lacks leaves a note in its cell; the other panels are drawn.
   const std::string partial = CurvesOfFormSvg(*t, {"kb_m", "no_such_column"});
   CHECK(partial.find("KB (m)") != std::string::npos);

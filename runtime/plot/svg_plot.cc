@@ -418,6 +418,31 @@ std::string SvgEscape(const std::string& text) {
   return out;
 }
 
+double RenderLegendRows(const std::vector<LegendEntry>& entries, double left_px, double top_px,
+                        double width_px, std::string* svg) {
+  if (entries.empty()) return 0.0;
+  // The sample line and the text as in a plot's own legend (DrawLegend).
+  const double row_h = 18.0, pad = 8.0, gap = 24.0;
+  std::string out = "<g class=\"legend\">\n";
+  double x = left_px + pad, y = top_px + 13.0;
+  for (const LegendEntry& e : entries) {
+    const double w = 30.0 + TextWidth(e.name, 12.0);
+    if (x > left_px + pad && x + w > left_px + width_px - pad) {
+      x = left_px + pad;
+      y += row_h;
+    }
+    out += fmt::format(
+        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+        "stroke-width=\"{:g}\"{}/>\n",
+        x, y, x + 24.0, y, SvgEscape(e.color), e.stroke_width_px, DashAttribute(e.dashed));
+    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", x + 30.0, y + 4.0,
+                       SvgEscape(e.name));
+    x += w + gap;
+  }
+  *svg += out + "</g>\n";
+  return y - top_px + row_h - 13.0 + pad;
+}
+
 std::string SvgDocument(double width_px, double height_px, const std::string& body) {
   return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

@@ -88,6 +88,20 @@ class SvgPlot {
   std::vector<Series> series_;
 };
 
+// A legend of its own, for a sheet of plots whose series share names and colours (the
+// curves of form: one line per heel and trim in every panel), so that no panel gives up room
+// for it. Entries run in rows across width_px, each a short line in its colour and its name;
+// one <g> with its top left corner at (left_px, top_px) is appended to *svg. Returns the
+// height it takes, 0 (and appends nothing) without entries.
+struct LegendEntry {
+  std::string name;
+  std::string color;  // any SVG colour
+  double stroke_width_px = 1.5;
+  bool dashed = false;
+};
+double RenderLegendRows(const std::vector<LegendEntry>& entries, double left_px, double top_px,
+                        double width_px, std::string* svg);
+
 // A complete SVG document of the given size around body: white background, sans-serif text.
 std::string SvgDocument(double width_px, double height_px, const std::string& body);
 

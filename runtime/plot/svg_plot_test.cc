@@ -307,6 +307,26 @@ TEST_CASE("plots render as groups of one page, each with its own clip path", "[s
   CHECK(page == before);
 }
 
+TEST_CASE("a legend of its own runs in rows across its width and escapes its names", "[svg]") {
+  std::string svg;
+  CHECK(RenderLegendRows({}, 0, 0, 990, &svg) == 0.0);
+  CHECK(svg.empty());
+  const std::vector<LegendEntry> entries = {{"heel 0, trim 0", PaletteColor(0)},
+                                            {"heel 10 & more", PaletteColor(1), 2.0, true},
+                                            {"heel 20, trim 1", PaletteColor(2)}};
+  const double one_row = RenderLegendRows(entries, 0, 32, 990, &svg);
+  CHECK(one_row == 26.0);
+  CHECK(std::regex_search(svg, std::regex("y1=\"45.00\"[^]*y1=\"45.00\"[^]*y1=\"45.00\"")));
+  CHECK_THAT(svg, Catch::Contains("heel 10 &amp; more"));
+  CHECK_THAT(svg, Catch::Contains("stroke=\"#d62728\" stroke-width=\"2\" stroke-dasharray"));
+  std::string narrow;
+  const double three_rows = RenderLegendRows(entries, 0, 32, 200, &narrow);
+  CHECK(three_rows == one_row + 2 * 18.0);
+  CHECK_THAT(narrow, Catch::Contains("y1=\"81.00\""));  // the third row
+  std::string why;
+  CHECK(WellFormed(SvgDocument(200, 100, narrow), &why));
+}
+
 TEST_CASE("text is escaped for SVG; a plot that cannot be written says where", "[svg]") {
   CHECK(SvgEscape("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
   SvgPlot plot(SvgPlot::Options{});
