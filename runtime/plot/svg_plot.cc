@@ -352,6 +352,21 @@ void DrawPoints(const Frame& f, const SvgPlot::Options& o, std::string* out) {
   }
 }
 
+// A legend's rows: the first line sample kLegendFirstRowPx below the legend's top, the next
+// ones kLegendRowPx apart; the name starts kLegendTextPx after the start of the sample.
+constexpr double kLegendFirstRowPx = 13.0, kLegendRowPx = 18.0, kLegendTextPx = 30.0;
+
+// One entry of a legend: a 24 px sample of the line from (x, y), then its name.
+void DrawLegendEntry(double x, double y, const std::string& color, double stroke_width_px,
+                     bool dashed, const std::string& name, std::string* out) {
+  *out += fmt::format(
+      "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+      "stroke-width=\"{:g}\"{}/>\n",
+      x, y, x + 24.0, y, SvgEscape(color), stroke_width_px, DashAttribute(dashed));
+  *out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", x + kLegendTextPx,
+                      y + 4.0, SvgEscape(name));
+}
+
 void DrawLegend(const Legend& legend, const std::vector<SvgPlot::Series>& series,
                 const std::vector<std::string>& colors, std::string* out) {
   *out += fmt::format(
@@ -360,14 +375,9 @@ void DrawLegend(const Legend& legend, const std::vector<SvgPlot::Series>& series
       legend.x, legend.y, legend.w, legend.h);
   for (std::size_t k = 0; k < legend.named.size(); ++k) {
     const SvgPlot::Series& s = series[legend.named[k]];
-    const double ly = legend.y + 13.0 + 18.0 * static_cast<double>(k);
-    *out += fmt::format(
-        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-        "stroke-width=\"{:g}\"{}/>\n",
-        legend.x + 8.0, ly, legend.x + 32.0, ly, SvgEscape(colors[legend.named[k]]),
-        s.stroke_width_px, DashAttribute(s.dashed));
-    *out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", legend.x + 38.0,
-                        ly + 4.0, SvgEscape(s.name));
+    const double ly = legend.y + kLegendFirstRowPx + kLegendRowPx * static_cast<double>(k);
+    DrawLegendEntry(legend.x + 8.0, ly, colors[legend.named[k]], s.stroke_width_px, s.dashed,
+                    s.name, out);
   }
   *out += "</g>\n";
 }
@@ -421,26 +431,20 @@ std::string SvgEscape(const std::string& text) {
 double RenderLegendRows(const std::vector<LegendEntry>& entries, double left_px, double top_px,
                         double width_px, std::string* svg) {
   if (entries.empty()) return 0.0;
-  // The sample line and the text as in a plot's own legend (DrawLegend).
-  const double row_h = 18.0, pad = 8.0, gap = 24.0;
+  const double pad = 8.0, gap = 24.0;
   std::string out = "<g class=\"legend\">\n";
-  double x = left_px + pad, y = top_px + 13.0;
+  double x = left_px + pad, y = top_px + kLegendFirstRowPx;
   for (const LegendEntry& e : entries) {
-    const double w = 30.0 + TextWidth(e.name, 12.0);
+    const double w = kLegendTextPx + TextWidth(e.name, 12.0);
     if (x > left_px + pad && x + w > left_px + width_px - pad) {
       x = left_px + pad;
-      y += row_h;
+      y += kLegendRowPx;
     }
-    out += fmt::format(
-        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-        "stroke-width=\"{:g}\"{}/>\n",
-        x, y, x + 24.0, y, SvgEscape(e.color), e.stroke_width_px, DashAttribute(e.dashed));
-    out += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", x + 30.0, y + 4.0,
-                       SvgEscape(e.name));
+    DrawLegendEntry(x, y, e.color, e.stroke_width_px, e.dashed, e.name, &out);
     x += w + gap;
   }
   *svg += out + "</g>\n";
-  return y - top_px + row_h - 13.0 + pad;
+  return y - top_px + kLegendRowPx - kLegendFirstRowPx + pad;
 }
 
 std::string SvgDocument(double width_px, double height_px, const std::string& body) {
