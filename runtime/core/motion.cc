@@ -159,6 +159,14 @@ inline void AddCentripetal(const double* rb, const double* nu, double* out) {
   out[5] -= I[6] * fw_x + I[7] * fw_y + (p * iw_y - q * iw_x) + m * (gx * fu_y - gy * fu_x);
 }
 
+// The track rates of the kinematics (motion.h): x_E' = u cos psi - v sin psi,
+// y_E' = u sin psi + v cos psi.
+inline void TrackRates(double u, double v, double psi, double* x_rate, double* y_rate) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  *x_rate = u * c - v * s;
+  *y_rate = u * s + v * c;
+}
+
 void PackRigidBody(const MassProperties& props, double* rb) {
   rb[0] = props.mass;
   for (int i = 0; i < 3; ++i) rb[1 + i] = props.cog(i);
@@ -363,9 +371,7 @@ inline bool MotionEquations::PlanarAccelerations(double t, const double* f, doub
   state18_[kUdot] = acc[0];
   state18_[kVdot] = acc[1];
   state18_[kRdot] = acc[2];
-  const double psi = state18_[kPsi], c = std::cos(psi), s = std::sin(psi);
-  ydot[0] = u * c - v * s;
-  ydot[1] = u * s + v * c;
+  TrackRates(u, v, state18_[kPsi], &ydot[0], &ydot[1]);
   ydot[2] = r;
   ydot[3] = acc[0];
   ydot[4] = acc[1];
@@ -446,17 +452,14 @@ template <bool kPlanar>
     for (int k = 0; k < 6; ++k) state18_[12 + k] = acc[k];
   }
 
-  const double psi = y[kPsi], c = std::cos(psi), s = std::sin(psi);
   if constexpr (kPlanar) {
-    ydot[0] = y[kU] * c - y[kV] * s;
-    ydot[1] = y[kU] * s + y[kV] * c;
+    TrackRates(y[kU], y[kV], y[kPsi], &ydot[0], &ydot[1]);
     ydot[2] = y[kR];
     ydot[3] = acc[0];
     ydot[4] = acc[1];
     ydot[5] = acc[5];
   } else {
-    ydot[kX] = y[kU] * c - y[kV] * s;
-    ydot[kY] = y[kU] * s + y[kV] * c;
+    TrackRates(y[kU], y[kV], y[kPsi], &ydot[kX], &ydot[kY]);
     ydot[kZ] = y[kW];
     ydot[kPhi] = y[kP];
     ydot[kTheta] = y[kQ];
