@@ -4,9 +4,9 @@
 // An order is a sampled controller with state (a zig-zag remembers which side it is on, the
 // autopilot its integral). Command() advances that state, so it expects nondecreasing times:
 // once per accepted step with the result held over the step (Steering::Sample, which vsl
-// simulate uses, or Steering::Update), or at every stage through Steering::Evaluate, which keeps copies (Clone) and rolls the order back when
-// the integrator returns to an earlier time, so that a decision taken in a rejected step does
-// not stand. Called directly at an earlier time than before, an order integrates nothing.
+// simulate uses, or Steering::Update), or at every stage through Steering::Evaluate, which
+// keeps copies (Clone) and rolls the order back when the integrator returns to an earlier
+// time, so that a decision taken in a rejected step does not stand. Called directly at an earlier time than before, an order integrates nothing.
 #pragma once
 
 #include <limits>

@@ -9,11 +9,12 @@
 //    decided once per step and held (zero-order hold), the rudder follows it exactly. This is
 //    what vsl simulate uses (runtime/core's sampled control).
 //  - Evaluate(t, psi, r): the integrator has no rudder state and calls its control law at every
-//    stage, possibly going back in time after a rejected step. The actual rudder is then the servo's exact response to the piecewise-constant
-//    history of orders. A call at an earlier time than the latest discards what came after it -
-//    those calls belonged to an attempt the integrator threw away: their orders leave the
-//    history and the order law is rolled back to its copy from before them. A repeated call at
-//    the same time replaces the previous one. So the rudder at t and the order's decisions
+//    stage, possibly going back in time after a rejected step. The actual rudder is then the
+//    servo's exact response to the piecewise-constant history of orders. A call at an earlier
+//    time than the latest discards what came after it - those calls belonged to an attempt
+//    the integrator threw away: their orders leave the history and the order law is rolled
+//    back to its copy from before them. A repeated call at the same time replaces the previous
+//    one. So the rudder at t and the order's decisions
 //    depend only on calls at times up to t of the attempt that is being kept.
 // This folder knows nothing of the integrator, so RudderLaw is a plain std::function.
 #pragma once
