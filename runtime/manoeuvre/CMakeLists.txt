@@ -12,11 +12,12 @@ add_library(vsl_manoeuvre STATIC
   orders.cc
   rudder.cc
   steering.cc
+  tack_metrics.cc
   time_series.cc
   turning_metrics.cc
   zigzag_metrics.cc
 )
-target_link_libraries(vsl_manoeuvre PUBLIC vsl_plot nlohmann_json::nlohmann_json PRIVATE vsl_io fmt::fmt)
+target_link_libraries(vsl_manoeuvre PUBLIC vsl_plot nlohmann_json::nlohmann_json PRIVATE vsl_base vsl_io fmt::fmt)
 
 add_executable(manoeuvre_tests
   autopilot_test.cc
@@ -26,6 +27,7 @@ add_executable(manoeuvre_tests
   metrics_test.cc
   orders_test.cc
   rudder_test.cc
+  tack_metrics_test.cc
   turning_metrics_test.cc
   zigzag_metrics_test.cc
 )

@@ -34,5 +34,22 @@ TEST_CASE("the manoeuvre plots draw the track and the yaw rate", "[svg]") {
   CHECK(PointsPerSeries(svg, &lines).size() == 2);
 }
 
+TEST_CASE("the tack plots draw heading, heel and rudder, and the speed in knots", "[svg]") {
+  std::vector<Sample> run;
+  for (int i = 0; i <= 60; ++i)
+    run.push_back({.t_s = 1.0 * i, .psi_rad = DegToRad(74.0) * (1 - std::exp(-i / 4.0)), .u_m_s = 3.0,
+                   .heel_rad = DegToRad(20.0 - 40.0 * (1 - std::exp(-i / 9.0)))});
+  std::string svg, error, why;
+  REQUIRE(TackAnglesPlot({"tack", run}, "Tack").Render(&svg, &error));
+  CHECK(WellFormed(svg, &why));
+  std::map<std::string, int> lines;
+  const auto points = PointsPerSeries(svg, &lines);
+  CHECK(points.size() == 3);
+  CHECK(points.at("heel, positive to starboard") == 61);
+  REQUIRE(SpeedPlot({{"tack", run}}, "Speed").Render(&svg, &error));
+  CHECK(WellFormed(svg, &why));
+  CHECK_THAT(svg, Catch::Contains("(kn)"));
+}
+
 }  // namespace
 }  // namespace vsl::rt::manoeuvre

@@ -1,5 +1,6 @@
 #include "runtime/manoeuvre/metrics.h"
 
+#include "runtime/base/units.h"
 #include "runtime/io/output_file.h"
 #include "runtime/io/signed_zero.h"
 #include "runtime/manoeuvre/sign_convention.h"
@@ -83,6 +84,22 @@ nlohmann::json ToJson(const ManoeuvreReport& report) {
   j["length_over_speed_s"] = report.compliance
                                  ? nlohmann::json(report.compliance->length_over_speed_s)
                                  : nlohmann::json(nullptr);
+  // Tack: its keys only in a tack's report, so that the reports of ships keep their form.
+  if (const auto& tk = report.tack) {
+    j["time_to_head_to_wind_s"] = OrNull(tk->time_to_head_to_wind_s);
+    j["time_to_new_course_s"] = OrNull(tk->time_to_new_course_s);
+    j["time_to_stable_heel_s"] = OrNull(tk->time_to_stable_heel_s);
+    j["time_to_speed_regained_s"] = OrNull(tk->time_to_speed_regained_s);
+    j["min_speed_kn"] = tk->min_speed_m_s / base::kKnot_m_s;
+    j["max_heel_deg"] = RadToDeg(tk->max_heel_rad);
+    j["max_yaw_rate_deg_s"] = RadToDeg(tk->max_yaw_rate_rad_s);
+    j["distance_lost_m"] = tk->distance_lost_m;
+    j["distance_lost_lengths"] = OrNull(tk->distance_lost_lengths);
+    j["final_heel_deg"] = RadToDeg(tk->final_heel_rad);
+    j["steady_speed_kn"] = tk->steady_speed_m_s / base::kKnot_m_s;
+    j["tack_turn_side"] = tk->turn_sign > 0 ? "port" : "starboard";
+    for (const auto& n : tk->notes) notes.push_back("tack: " + n);
+  }
   j["notes"] = notes;
   return j;
 }

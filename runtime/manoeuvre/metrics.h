@@ -2,7 +2,7 @@
 // turning and the MSC.137(76) compliance table - and their JSON form.
 //
 // This header is also the entry point to the metrics: it includes the computations
-// (turning_metrics.h, zigzag_metrics.h, compliance.h). Definitions: IMO MSC/Circ.1053.
+// (turning_metrics.h, zigzag_metrics.h, tack_metrics.h, compliance.h). Definitions: IMO MSC/Circ.1053.
 //
 // JSON keys carry their units; angles are written in degrees, rates in deg/s. The keys below
 // are always present, null (or an empty list) when the study did not compute them:
@@ -13,6 +13,10 @@
 //   zigzag_rudder_deg, zigzag_first_side, track_to_first_check_m, initial_turning_m,
 //   initial_turning_L, initial_turning_advance_m, length_over_speed_s, notes.
 // Compliance rows are {criterion, unit, value, limit, pass}.
+// A tack's report (tack_metrics.h) adds, and only it: time_to_head_to_wind_s,
+// time_to_new_course_s, time_to_stable_heel_s, time_to_speed_regained_s, min_speed_kn,
+// max_heel_deg, max_yaw_rate_deg_s, distance_lost_m, distance_lost_lengths, final_heel_deg,
+// steady_speed_kn, tack_turn_side.
 #pragma once
 
 #include <optional>
@@ -22,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/manoeuvre/compliance.h"
+#include "runtime/manoeuvre/tack_metrics.h"
 #include "runtime/manoeuvre/turning_metrics.h"
 #include "runtime/manoeuvre/zigzag_metrics.h"
 
@@ -33,6 +38,7 @@ struct ManoeuvreReport {
   std::optional<ZigZagMetrics> zigzag;
   std::optional<InitialTurningMetrics> initial_turning;
   std::optional<ComplianceTable> compliance;
+  std::optional<TackMetrics> tack;
   std::vector<std::string> notes;  // about the report as a whole, e.g. why no metric applies
 };
 

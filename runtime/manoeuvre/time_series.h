@@ -27,6 +27,7 @@ struct Sample {
   double u_m_s = 0.0;    // surge, frame A
   double v_m_s = 0.0;    // sway, frame A (positive to port)
   double rudder_rad = 0.0;  // actual rudder angle, positive = starboard rudder
+  double heel_rad = 0.0;    // phi, positive = starboard down (a yacht's tack measures it)
 };
 
 class Track {
