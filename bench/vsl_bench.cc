@@ -5,7 +5,9 @@
 //   3. solver and integrator overhead on compiled models against their force evaluations.
 //   4. a Mariner turning circle against the same model and RK4 written by hand.
 //   5. whole-process time of `vsl check` and `vsl eval` on the bundled box.
-// `vsl_bench mariner` (or any of evaluation, compile, runtime, mariner, process) runs one.
+//   6. a yacht's tack (models/dyna10.vsl, study tack): the approach solve, the integration, and
+//      the same run's force evaluations alone; and the whole process.
+// `vsl_bench mariner` (or any of evaluation, compile, runtime, mariner, process, tack) runs one.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -20,6 +22,7 @@
 
 #include "bench/hand_written.h"
 #include "bench/hand_written_mariner.h"
+#include "study/approach.h"
 #include "study/instationary_run.h"
 #include "study/stationary_run.h"
 #include "study/study_plan.h"
@@ -290,6 +293,70 @@ int MarinerTurn() {
   return 0;
 }
 
+int YachtTack() {
+  // 6. DYNA10's tack at Cash-Karp: where the time goes after compilation. The force
+  //    evaluations alone are timed at the run's own samples (the hull functions' cost depends
+  //    on the state), each a total and, when the added mass depends on the state, a Jacobian.
+  auto cc = Make();
+  const std::string file = std::string(VSL_SOURCE_DIR) + "/models/dyna10.vsl";
+  if (!cc->Load({file})) return 1;
+  const vsl::StudyDesc* sd = cc->program().FindStudy("tack");
+  if (!sd) {
+    std::cerr << "vsl_bench: models/dyna10.vsl has no study 'tack'\n";
+    return 1;
+  }
+  auto lv = vsl::study::LoadVessel(*cc, sd->vessel, {});
+  vsl::study::InstationaryPlan plan;
+  if (!lv || !vsl::study::PlanInstationary(*sd, *lv, {}, &plan, cc->diagnostics())) return 1;
+  std::vector<double> run_ms, approach_ms;
+  vsl::study::InstationaryRun run;
+  for (int rep = 0; rep < 5; ++rep) {
+    auto t0 = Clock::now();
+    run = vsl::study::RunInstationary(plan, *lv, cc->program(), cc->diagnostics());
+    run_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    std::vector<double> inputs(lv->compiled->functions().inputs.size(), 0.0), params = lv->compiled->functions().param_values;
+    std::array<double, 12> initial = plan.initial;
+    std::string note, error;
+    auto t1 = Clock::now();
+    if (!vsl::study::SolveApproach(plan, *lv, cc->program(), cc->diagnostics(), &inputs, &params, &initial, &note, &error))
+      return 1;
+    approach_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t1).count());
+  }
+  if (!run.ok || !run.result.ok()) {
+    std::cerr << "vsl_bench: the tack did not complete: " << run.message << run.result.message << "\n";
+    return 1;
+  }
+  const auto& fv = lv->compiled->functions();
+  const bool every_evaluation = !vsl::study::AddedMassIsConstant(fv);
+  std::vector<double> jac(6 * fv.jacobian_cols()), out(6);
+  double sink = 0;
+  auto t0 = Clock::now();
+  for (const auto& s : run.result.samples) {
+    lv->compiled->Total(s.inputs.data(), run.params.data(), out.data());
+    if (every_evaluation) lv->compiled->Jacobian(s.inputs.data(), run.params.data(), jac.data());
+    sink += out[0];
+  }
+  const double per_evaluation_us =
+      std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / run.result.samples.size();
+  const double force_ms = run.result.rhs_evaluations * per_evaluation_us / 1000;
+  const double integration_ms = Median(run_ms) - Median(approach_ms);
+  if (sink == 42.0) std::cout << "";  // the evaluations' results are used, as in NsPerCall
+  std::cout << fmt::format("\nDYNA10 tack, {:.0f} s, {} (median of 5)\n", run.result.end_time,
+                           plan.simulation.adaptive ? "adaptive" : "fixed step");
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "run after compilation", Median(run_ms));
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "  of which the approach solve", Median(approach_ms));
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms   {} steps, {} evaluations, {} rejected\n",
+                           "  the integration", integration_ms, run.result.steps, run.result.rhs_evaluations,
+                           run.result.error_test_failures);
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms   {:.1f} us each ({}); integrator and control {:.2f}x of it\n",
+                           "  its force evaluations alone", force_ms, per_evaluation_us,
+                           every_evaluation ? "total + Jacobian: the added mass follows the state" : "total",
+                           (integration_ms - force_ms) / force_ms);
+  double process = ProcessMs(std::string(VSL_BINARY) + " simulate " + file + " --study tack -o /dev/null");
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "whole process vsl simulate", process);
+  return 0;
+}
+
 int WholeProcesses() {
   // 5. Whole processes.
   std::string vsl = VSL_BINARY;
@@ -307,18 +374,18 @@ int WholeProcesses() {
 }
 
 // With no arguments every section runs; otherwise the named ones (evaluation, compile,
-// runtime, mariner, process), so that one figure can be re-measured in seconds.
+// runtime, mariner, process, tack), so that one figure can be re-measured in seconds.
 int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, int (*)()>> sections = {
       {"evaluation", &Evaluation}, {"compile", &SourceToCallable}, {"runtime", &RuntimeOverhead},
-      {"mariner", &MarinerTurn},   {"process", &WholeProcesses}};
+      {"mariner", &MarinerTurn},   {"process", &WholeProcesses}, {"tack", &YachtTack}};
   std::vector<std::string> wanted(argv + 1, argv + argc);
   for (const std::string& w : wanted) {
     bool known = false;
     for (const auto& s : sections) known = known || s.first == w;
     if (!known) {
       std::cerr << "vsl_bench: no section '" << w
-                << "'; choose from evaluation, compile, runtime, mariner, process\n";
+                << "'; choose from evaluation, compile, runtime, mariner, process, tack\n";
       return 2;
     }
   }
