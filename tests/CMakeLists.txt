@@ -21,6 +21,7 @@ endforeach()
 
 # The runtime on compiled models, end to end.
 add_executable(app_tests app_test.cc hull_app_test.cc all_vessels_test.cc manoeuvre_app_test.cc vpp_app_test.cc
+  yacht_damping_app_test.cc
   cli_app_test.cc)
 target_link_libraries(app_tests PRIVATE vsl_study Catch2::Catch2WithMain)
 target_compile_definitions(app_tests PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSL_EXE="$<TARGET_FILE:vsl>")
