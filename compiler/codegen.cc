@@ -15,8 +15,8 @@ namespace {
 
 class Emitter {
  public:
-  Emitter(llvm::LLVMContext& ctx, llvm::Module& m, const Graph& g, const std::vector<ExternBinding>& externs)
-      : ctx_(ctx), m_(m), g_(g), externs_(externs), b_(ctx) {
+  Emitter(llvm::LLVMContext& ctx, llvm::Module& m, const Graph& g, const std::vector<bool>& has_context)
+      : ctx_(ctx), m_(m), g_(g), has_context_(has_context), b_(ctx) {
     dbl_ = llvm::Type::getDoubleTy(ctx);
     ptr_ = llvm::PointerType::getUnqual(dbl_);
     for (size_t i = 0; i < g.tables().size(); ++i) {
@@ -194,18 +194,22 @@ class Emitter {
       b_.CreateStore(v[args[k]], b_.CreateConstGEP1_32(dbl_, arg_buf, static_cast<unsigned>(k)));
     auto* i8p = llvm::PointerType::getUnqual(llvm::Type::getInt8Ty(ctx_));
     auto* fty = llvm::FunctionType::get(dbl_, {i8p, ptr_, ptr_}, false);
-    const ExternBinding& binding = externs_[index];
-    auto* fn = llvm::ConstantExpr::getIntToPtr(
-        llvm::ConstantInt::get(i64, reinterpret_cast<uint64_t>(binding.fn)), llvm::PointerType::getUnqual(fty));
-    auto* ctx = llvm::ConstantExpr::getIntToPtr(llvm::ConstantInt::get(i64, reinterpret_cast<uint64_t>(binding.ctx)), i8p);
-    llvm::Value* value = b_.CreateCall(fty, fn, {ctx, arg_buf, partial_buf});
+    // The runtime function and its context by name, not by address: the JIT defines the two
+    // symbols when it loads the code, so that the same object code serves every process (and
+    // can be cached on disk). The context symbol's address is the context pointer itself.
+    llvm::FunctionCallee fn = m_.getOrInsertFunction(ExternFunctionSymbol(index), fty);
+    // A null context stays a null constant: the address of a symbol is never null.
+    llvm::Constant* ctx = index < static_cast<int>(has_context_.size()) && has_context_[index]
+                              ? m_.getOrInsertGlobal(ExternContextSymbol(index), llvm::Type::getInt8Ty(ctx_))
+                              : llvm::ConstantPointerNull::get(i8p);
+    llvm::Value* value = b_.CreateCall(fn, {ctx, arg_buf, partial_buf});
     return {value, partial_buf};
   }
 
   llvm::LLVMContext& ctx_;
   llvm::Module& m_;
   const Graph& g_;
-  const std::vector<ExternBinding>& externs_;
+  const std::vector<bool>& has_context_;
   llvm::IRBuilder<> b_;
   llvm::Type* dbl_;
   llvm::PointerType* ptr_;
@@ -216,12 +220,21 @@ class Emitter {
 
 std::unique_ptr<llvm::Module> EmitModule(llvm::LLVMContext& ctx, const Graph& graph,
                                          const std::vector<FunctionSpec>& functions,
-                                         const std::vector<ExternBinding>& externs) {
+                                         const std::vector<bool>& has_context) {
   auto m = std::make_unique<llvm::Module>("vsl", ctx);
-  Emitter e(ctx, *m, graph, externs);
+  Emitter e(ctx, *m, graph, has_context);
   for (const auto& f : functions) e.Function(f);
   return m;
 }
+
+std::vector<bool> HasContext(const std::vector<ExternBinding>& externs) {
+  std::vector<bool> out;
+  for (const auto& e : externs) out.push_back(e.ctx != nullptr);
+  return out;
+}
+
+std::string ExternFunctionSymbol(int index) { return "vsl_extern_fn_" + std::to_string(index); }
+std::string ExternContextSymbol(int index) { return "vsl_extern_ctx_" + std::to_string(index); }
 
 std::string ModuleText(const llvm::Module& m) {
   std::string s;

@@ -25,11 +25,17 @@ struct FunctionSpec {
   std::vector<int> roots;
 };
 
-// Runtime functions are called through their addresses, with their context pointer baked
-// in as a constant: a compiled vessel lives no longer than the runtime that provides them.
+// Runtime function i of the graph is called as the symbol ExternFunctionSymbol(i), with the
+// address of the symbol ExternContextSymbol(i) as its context pointer; the JIT defines both
+// from the bindings when it loads the code (a binding without a context gets a null pointer
+// instead: has_context[i]). The module holds no address of this process, so its object code
+// can be kept and loaded again by another process.
 std::unique_ptr<llvm::Module> EmitModule(llvm::LLVMContext& ctx, const Graph& graph,
                                          const std::vector<FunctionSpec>& functions,
-                                         const std::vector<ExternBinding>& externs);
+                                         const std::vector<bool>& has_context);
+std::vector<bool> HasContext(const std::vector<ExternBinding>& externs);
+std::string ExternFunctionSymbol(int index);
+std::string ExternContextSymbol(int index);
 
 // The module as LLVM assembly text.
 std::string ModuleText(const llvm::Module& m);

@@ -10,6 +10,7 @@
 
 #include "compiler/interpreter.h"
 #include "compiler/jit.h"
+#include "compiler/object_cache.h"
 #include "compiler/parser.h"
 #include "compiler/sema.h"
 #include "llvm/IR/LLVMContext.h"
@@ -190,8 +191,13 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
   std::string error;
   // The total is hot (every Newton iteration and Runge-Kutta stage); the Jacobian is evaluated
   // once per Newton iteration, the breakdowns once per solved point.
+  std::unique_ptr<ObjectCodeCache> cache;
+  if (!c.options().code_cache.empty())
+    cache = std::make_unique<ObjectCodeCache>(c.options().code_cache, [&diags](const std::string& notice) {
+      diags.Warning(SourceRange{}, notice);
+    });
   cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, options.keep_optimized_ir ? &cv->ir_ : nullptr,
-                          {true, false, false, false});
+                          {true, false, false, false}, cache.get());
   if (!cv->jit_) {
     diags.Error(desc->range, error);
     return nullptr;
@@ -201,6 +207,8 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
 }
 
 CompiledVessel::~CompiledVessel() = default;
+
+bool CompiledVessel::from_cache() const { return jit_ && jit_->from_cache(); }
 
 void CompiledVessel::Interpret(EntryPoint which, const double* in, const double* p, double* out) const {
   interpreters_[static_cast<int>(which)]->Run(in, p, out);
@@ -212,7 +220,7 @@ std::string CompiledVessel::UnoptimizedIr() const {
                                      {"vsl_per_instance", f_.per_instance},
                                      {"vsl_reports", f_.report_roots},
                                      {"vsl_jacobian", f_.jacobian}};
-  auto m = EmitModule(ctx, *f_.graph, specs, externs_);
+  auto m = EmitModule(ctx, *f_.graph, specs, HasContext(externs_));
   return ModuleText(*m);
 }
 

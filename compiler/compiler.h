@@ -34,6 +34,10 @@ struct CompileOptions {
   // The stdlib folder, whose files are named in the advice for an unknown module ("it is
   // declared in stdlib/gravity.vsl"); empty: no advice.
   std::string stdlib_dir;
+  // A folder of compiled object code (object_cache.h): a vessel whose code is there is loaded
+  // instead of compiled, and one compiled is stored. Empty: no cache (the library's default;
+  // the vsl command uses ObjectCodeCache::DefaultFolder() unless given --no-cache).
+  std::string code_cache;
 
   // The options of a program that uses a stdlib/ folder: its prelude loaded first, and
   // `import "stdlib/x.vsl"` and `import "x"` both found from any folder.
@@ -50,6 +54,7 @@ class Compilation {
   Program& mutable_program() { return program_; }
   Diagnostics& diagnostics() { return diags_; }
   SourceManager& sources() { return sources_; }
+  const CompileOptions& options() const { return options_; }
 
  private:
   bool LoadFile(const std::string& path, const SourceRange& from);
@@ -93,6 +98,8 @@ class CompiledVessel {
   // out[6 * jacobian_cols], row-major
   void Jacobian(const double* in, const double* p, double* out) const { Call(EntryPoint::kJacobian, in, p, out); }
   bool interpreted() const { return !interpreters_.empty(); }
+  // The native code was loaded from the compiled-code cache, not compiled.
+  bool from_cache() const;
   // Total as the native function itself, for callers that evaluate it in an inner loop;
   // null when interpreted.
   NativeFn native_total() const { return interpreted() ? nullptr : native_[static_cast<int>(EntryPoint::kTotal)]; }

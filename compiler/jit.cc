@@ -1,8 +1,13 @@
 #include "compiler/jit.h"
 
+#include "compiler/object_cache.h"
+
 #include <mutex>
 #include <thread>
 
+#include "llvm/Config/llvm-config.h"
+#include "llvm/ExecutionEngine/ObjectCache.h"
+#include "llvm/ExecutionEngine/Orc/CompileUtils.h"
 #include "llvm/ExecutionEngine/Orc/ExecutionUtils.h"
 #include "llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h"
 #include "llvm/ExecutionEngine/Orc/LLJIT.h"
@@ -10,6 +15,7 @@
 #include "llvm/IR/Module.h"
 #include "llvm/IR/Verifier.h"
 #include "llvm/Passes/PassBuilder.h"
+#include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/TargetSelect.h"
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Target/TargetMachine.h"
@@ -64,40 +70,85 @@ namespace {
 struct Group {
   std::vector<FunctionSpec> specs;
   llvm::CodeGenOpt::Level level;
+  std::unique_ptr<llvm::ObjectCache> store;  // declared first: it outlives the JIT's compiler
   std::unique_ptr<llvm::orc::LLJIT> jit;
   std::vector<std::pair<std::string, NativeFn>> functions;
   std::string error, ir;
+  bool from_cache = false;
 };
 
-void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs, bool keep_ir, Group* g) {
+// Hands the object code LLVM compiles to the cache, under the module's identifier (its key).
+// Lookups go through ObjectCodeCache::Load before the IR is optimised, so getObject has
+// nothing to add.
+class StoreInCache : public llvm::ObjectCache {
+ public:
+  explicit StoreInCache(const ObjectCodeCache& cache) : cache_(cache) {}
+  void notifyObjectCompiled(const llvm::Module* m, llvm::MemoryBufferRef object) override {
+    cache_.Store(m->getModuleIdentifier(), std::string_view(object.getBufferStart(), object.getBufferSize()));
+  }
+  std::unique_ptr<llvm::MemoryBuffer> getObject(const llvm::Module*) override { return nullptr; }
+
+ private:
+  const ObjectCodeCache& cache_;
+};
+
+void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs, bool keep_ir,
+                  const ObjectCodeCache* cache, Group* g) {
   auto jtmb = llvm::orc::JITTargetMachineBuilder::detectHost();
   if (!jtmb) {
     g->error = "LLVM cannot describe this machine: " + ErrorText(jtmb.takeError());
     return;
   }
   jtmb->setCodeGenOptLevel(g->level);
+  // Position-independent code reaches the runtime functions' context symbols through a
+  // global offset table, wherever in the address space the runtime put them.
+  jtmb->setRelocationModel(llvm::Reloc::PIC_);
   auto tm = jtmb->createTargetMachine();
   if (!tm) {
     g->error = "LLVM has no code generator for this machine: " + ErrorText(tm.takeError());
     return;
   }
-  auto lljit = llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(*jtmb).create();
-  if (!lljit) {
-    g->error = "creating the LLJIT failed: " + ErrorText(lljit.takeError());
-    return;
-  }
   auto ctx = std::make_unique<llvm::LLVMContext>();
-  std::unique_ptr<llvm::Module> m = EmitModule(*ctx, graph, g->specs, externs);
-  m->setDataLayout((*lljit)->getDataLayout());
+  std::unique_ptr<llvm::Module> m = EmitModule(*ctx, graph, g->specs, HasContext(externs));
   m->setTargetTriple((*tm)->getTargetTriple().str());
+  m->setDataLayout((*tm)->createDataLayout());
   std::string verify;
   llvm::raw_string_ostream vos(verify);
   if (llvm::verifyModule(*m, &vos)) {
     g->error = "internal error: the generated LLVM IR does not verify: " + vos.str();
     return;
   }
-  Optimize(*m, tm->get());
-  if (keep_ir) g->ir = ModuleText(*m);
+  // The cache is asked before the optimiser runs: a hit skips both O2 and code generation.
+  // (The optimised IR of `vsl compile --emit=llvm` needs the optimiser, so it bypasses it.)
+  std::unique_ptr<llvm::MemoryBuffer> cached;
+  std::unique_ptr<StoreInCache> store;
+  if (cache && !keep_ir) {
+    const std::string key = ObjectCodeCache::Key(
+        {"vsl object code", cache->salt(), LLVM_VERSION_STRING, (*tm)->getTargetTriple().str(),
+         jtmb->getCPU(), jtmb->getFeatures().getString(), std::to_string(static_cast<int>(g->level)), ModuleText(*m)});
+    m->setModuleIdentifier(key);
+    if (auto object = cache->Load(key)) cached = llvm::MemoryBuffer::getMemBufferCopy(*object, key);
+    if (!cached) store = std::make_unique<StoreInCache>(*cache);
+  }
+  // One compiler whether or not there is a cache, so that the code is the same either way.
+  llvm::orc::LLJITBuilder builder;
+  builder.setJITTargetMachineBuilder(*jtmb);
+  builder.setCompileFunctionCreator(
+        [cache_store = store.get()](llvm::orc::JITTargetMachineBuilder jtmb)
+            -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
+          auto machine = jtmb.createTargetMachine();
+          if (!machine) return machine.takeError();
+          return std::make_unique<llvm::orc::TMOwningSimpleCompiler>(std::move(*machine), cache_store);
+        });
+  auto lljit = builder.create();
+  if (!lljit) {
+    g->error = "creating the LLJIT failed: " + ErrorText(lljit.takeError());
+    return;
+  }
+  if (!cached) {
+    Optimize(*m, tm->get());
+    if (keep_ir) g->ir = ModuleText(*m);
+  }
 
   llvm::orc::JITDylib& jd = (*lljit)->getMainJITDylib();
   // libm (sin, atan2, ...) from this process; the table helpers by their addresses, so that
@@ -119,11 +170,21 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
   add("vsl_table2", reinterpret_cast<void*>(&vsl_table2));
   add("vsl_table2_dx", reinterpret_cast<void*>(&vsl_table2_dx));
   add("vsl_table2_dy", reinterpret_cast<void*>(&vsl_table2_dy));
+  for (size_t i = 0; i < externs.size(); ++i) {
+    add(ExternFunctionSymbol(static_cast<int>(i)).c_str(), reinterpret_cast<void*>(externs[i].fn));
+    if (externs[i].ctx) add(ExternContextSymbol(static_cast<int>(i)).c_str(), externs[i].ctx);
+  }
   if (auto err = jd.define(llvm::orc::absoluteSymbols(helpers))) {
     g->error = "registering the table helpers failed: " + ErrorText(std::move(err));
     return;
   }
-  if (auto err = (*lljit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(m), std::move(ctx)))) {
+  if (cached) {
+    g->from_cache = true;
+    if (auto err = (*lljit)->addObjectFile(std::move(cached))) {
+      g->error = "adding the cached object code to the JIT failed: " + ErrorText(std::move(err));
+      return;
+    }
+  } else if (auto err = (*lljit)->addIRModule(llvm::orc::ThreadSafeModule(std::move(m), std::move(ctx)))) {
     g->error = "adding the module to the JIT failed: " + ErrorText(std::move(err));
     return;
   }
@@ -136,6 +197,7 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
     g->functions.emplace_back(f.name, sym->toPtr<NativeFn>());
   }
   g->jit = std::move(*lljit);
+  g->store = std::move(store);
 }
 
 }  // namespace
@@ -146,7 +208,8 @@ struct Jit::Groups {
 
 std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<FunctionSpec>& functions,
                                   const std::vector<ExternBinding>& externs, std::string* error,
-                                  std::string* optimized_ir, const std::vector<bool>& hot) {
+                                  std::string* optimized_ir, const std::vector<bool>& hot,
+                                  const ObjectCodeCache* cache) {
   InitializeOnce();
   // Hot functions (evaluated in the solvers' inner loops) get the "less" code generation
   // level, the others "none": instruction selection and scheduling of the long basic blocks of
@@ -161,7 +224,9 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
   std::vector<std::thread> threads;
   for (auto& g : groups->groups)
     if (!g.specs.empty())
-      threads.emplace_back([&graph, &externs, optimized_ir, &g] { CompileGroup(graph, externs, optimized_ir != nullptr, &g); });
+      threads.emplace_back([&graph, &externs, optimized_ir, cache, &g] {
+        CompileGroup(graph, externs, optimized_ir != nullptr, cache, &g);
+      });
   for (auto& t : threads) t.join();
   auto out = std::unique_ptr<Jit>(new Jit());
   for (auto& g : groups->groups) {
@@ -170,6 +235,7 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
       return nullptr;
     }
     out->functions_.insert(out->functions_.end(), g.functions.begin(), g.functions.end());
+    if (!g.specs.empty()) out->from_cache_ = out->from_cache_ && g.from_cache;
     if (optimized_ir) *optimized_ir += g.ir;
   }
   out->groups_ = std::move(groups);

@@ -1,5 +1,6 @@
 // The ORC LLJIT wrapper: verifies an IR module, optimises it at O2 with the new pass
-// manager, and compiles it to native code in this process.
+// manager, and compiles it to native code in this process, or loads the object code a
+// previous process compiled for the same IR from an ObjectCodeCache (object_cache.h).
 #pragma once
 
 #include <memory>
@@ -11,6 +12,8 @@
 
 namespace vsl {
 
+class ObjectCodeCache;
+
 class Jit {
  public:
   ~Jit();
@@ -18,13 +21,17 @@ class Jit {
   // hot[i]: functions[i] runs in an inner loop and gets the faster code (empty: all hot).
   static std::unique_ptr<Jit> Compile(const Graph& graph, const std::vector<FunctionSpec>& functions,
                                       const std::vector<ExternBinding>& externs, std::string* error,
-                                      std::string* optimized_ir = nullptr, const std::vector<bool>& hot = {});
+                                      std::string* optimized_ir = nullptr, const std::vector<bool>& hot = {},
+                                      const ObjectCodeCache* cache = nullptr);
   NativeFn Lookup(const std::string& name) const;
+  // Every function's object code came from the cache (nothing was compiled).
+  bool from_cache() const { return from_cache_; }
 
  private:
   struct Groups;
   std::unique_ptr<Groups> groups_;
   std::vector<std::pair<std::string, NativeFn>> functions_;
+  bool from_cache_ = true;
 };
 
 }  // namespace vsl

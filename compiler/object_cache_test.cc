@@ -1,0 +1,241 @@
+// The compiled-code cache (object_cache.h) must never give stale or wrong code: a changed
+// literal, a changed import and another build of the compiler each compile again; a damaged
+// entry is found and replaced; writers racing for one entry both succeed; an unusable folder
+// costs only time; and the code loaded from the cache computes exactly what compiled code does.
+#include "compiler/object_cache.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include "compiler/compiler.h"
+#include "compiler/jit.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Folder {
+  fs::path path;
+  explicit Folder(const std::string& name) : path(fs::temp_directory_path() / ("vsl_cache_test_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Folder() { fs::remove_all(path); }
+};
+
+const char* kModule = R"(
+module Spring {
+  param k: N/m = 1200 N/m;
+  state z: m;
+  state w: m/s;
+  force in A = [0 N, 0 N, -k * z - 40 N*s/m * w * abs(w) / (1 m/s) + 3 N * sin(z / (1 m))];
+}
+)";
+
+std::string Vessel(double mass_t) {
+  return "import \"spring.vsl\";\nvessel Box {\n  mass = " + std::to_string(mass_t) +
+         " t;\n  use Spring as spring;\n}\n";
+}
+
+struct Built {
+  std::unique_ptr<vsl::Compilation> c;
+  std::unique_ptr<vsl::CompiledVessel> v;
+  std::vector<std::string> notices;
+};
+
+Built Build(const fs::path& file, const std::string& cache) {
+  Built b;
+  vsl::CompileOptions o = vsl::CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
+  o.code_cache = cache;
+  b.c = std::make_unique<vsl::Compilation>(o, [&b](const vsl::Diagnostic& d) { b.notices.push_back(d.message); });
+  REQUIRE(b.c->Load({file.string()}));
+  b.v = vsl::CompiledVessel::Build(*b.c, "Box", {});
+  REQUIRE(b.v);
+  return b;
+}
+
+// Every output of every entry point at a few states.
+std::vector<double> Outputs(const vsl::CompiledVessel& v) {
+  const auto& f = v.functions();
+  std::vector<double> all;
+  for (double z : {-0.3, 0.0, 0.7})
+    for (double w : {-1.1, 0.4}) {
+      std::vector<double> in(f.inputs.size(), 0.0);
+      if (int s = f.FindInput("z"); s >= 0) in[s] = z;
+      if (int s = f.FindInput("w"); s >= 0) in[s] = w;
+      std::vector<double> total(6), jacobian(6 * f.jacobian_cols());
+      v.Total(in.data(), f.param_values.data(), total.data());
+      v.Jacobian(in.data(), f.param_values.data(), jacobian.data());
+      all.insert(all.end(), total.begin(), total.end());
+      all.insert(all.end(), jacobian.begin(), jacobian.end());
+    }
+  return all;
+}
+
+int Entries(const fs::path& folder) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.path().extension() == ".o") ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("the second build of a vessel is loaded from the cache and computes the same numbers", "[cache]") {
+  Folder sources("sources_same"), cache("same");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  const std::vector<double> uncached = Outputs(*Build(sources.path / "box.vsl", "").v);
+  Built cold = Build(sources.path / "box.vsl", cache.path.string());
+  CHECK_FALSE(cold.v->from_cache());
+  CHECK(Entries(cache.path) == 2);  // the hot and the cold group of entry points
+  Built warm = Build(sources.path / "box.vsl", cache.path.string());
+  CHECK(warm.v->from_cache());
+  CHECK(warm.notices.empty());
+  // Bit for bit: the same object code.
+  CHECK(Outputs(*cold.v) == uncached);
+  CHECK(Outputs(*warm.v) == uncached);
+}
+
+TEST_CASE("a changed literal in an import compiles again; a changed parameter does not need to", "[cache]") {
+  Folder sources("sources_changed"), cache("changed");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  Build(sources.path / "box.vsl", cache.path.string());
+  // The mass is not in the force code: the same object code, rightly shared.
+  std::ofstream(sources.path / "box.vsl") << Vessel(42);
+  CHECK(Build(sources.path / "box.vsl", cache.path.string()).v->from_cache());
+  // A parameter's default is passed at each call, not compiled in: the same code again, with
+  // the new value.
+  std::string changed = kModule;
+  changed.replace(changed.find("1200"), 4, "1201");
+  std::ofstream(sources.path / "spring.vsl") << changed;
+  Built b = Build(sources.path / "box.vsl", cache.path.string());
+  CHECK(b.v->from_cache());
+  const auto& f = b.v->functions();
+  std::vector<double> in(f.inputs.size(), 0.0), out(6);
+  in[f.FindInput("z")] = 1.0;
+  in[f.FindInput("w")] = 1.0;
+  b.v->Total(in.data(), f.param_values.data(), out.data());
+  CHECK(out[2] == Approx(-1201.0 - 40.0 + 3.0 * std::sin(1.0)));
+  // A literal of an expression in the imported module changes the code.
+  changed.replace(changed.find("40 N*s/m"), 2, "41");
+  std::ofstream(sources.path / "spring.vsl") << changed;
+  Built c = Build(sources.path / "box.vsl", cache.path.string());
+  CHECK_FALSE(c.v->from_cache());
+  c.v->Total(in.data(), c.v->functions().param_values.data(), out.data());
+  CHECK(out[2] == Approx(-1201.0 - 41.0 + 3.0 * std::sin(1.0)));
+}
+
+TEST_CASE("another build of the compiler does not load this one's code", "[cache]") {
+  Folder sources("sources_salt"), cache("salt");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  Built b = Build(sources.path / "box.vsl", "");
+  const auto& f = b.v->functions();
+  std::vector<vsl::FunctionSpec> specs = {{"vsl_total", f.total}};
+  std::string error;
+  vsl::ObjectCodeCache this_build(cache.path.string(), nullptr), other_build(cache.path.string(), nullptr, "another compiler");
+  REQUIRE(vsl::Jit::Compile(*f.graph, specs, {}, &error, nullptr, {}, &this_build));
+  auto again = vsl::Jit::Compile(*f.graph, specs, {}, &error, nullptr, {}, &this_build);
+  REQUIRE(again);
+  CHECK(again->from_cache());
+  auto other = vsl::Jit::Compile(*f.graph, specs, {}, &error, nullptr, {}, &other_build);
+  REQUIRE(other);
+  CHECK_FALSE(other->from_cache());
+}
+
+TEST_CASE("a truncated or altered entry is found, reported and compiled again", "[cache]") {
+  Folder sources("sources_damaged"), cache("damaged");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  const std::vector<double> expected = Outputs(*Build(sources.path / "box.vsl", cache.path.string()).v);
+  for (const char* damage : {"truncate", "flip"}) {
+    INFO(damage);
+    for (const auto& e : fs::directory_iterator(cache.path)) {
+      const auto size = fs::file_size(e.path());
+      if (std::string(damage) == "truncate") {
+        fs::resize_file(e.path(), size / 2);
+      } else {
+        std::fstream file(e.path(), std::ios::in | std::ios::out | std::ios::binary);
+        file.seekp(static_cast<std::streamoff>(size - 10));
+        file.put('\x5a');
+      }
+    }
+    Built b = Build(sources.path / "box.vsl", cache.path.string());
+    CHECK_FALSE(b.v->from_cache());
+    REQUIRE_FALSE(b.notices.empty());
+    CHECK(b.notices[0].find("damaged") != std::string::npos);
+    CHECK(Outputs(*b.v) == expected);
+    // Replaced by a good entry.
+    CHECK(Build(sources.path / "box.vsl", cache.path.string()).v->from_cache());
+  }
+}
+
+TEST_CASE("builds racing to fill one entry all succeed", "[cache]") {
+  Folder sources("sources_race"), cache("race");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  // Catch's assertions are not for threads: each thread only builds and evaluates.
+  std::vector<std::vector<double>> results(4);
+  std::vector<int> built(results.size(), 0);
+  std::vector<std::thread> threads;
+  for (size_t i = 0; i < results.size(); ++i)
+    threads.emplace_back([&, i] {
+      vsl::CompileOptions o = vsl::CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
+      o.code_cache = cache.path.string();
+      vsl::Compilation c(o);
+      if (!c.Load({(sources.path / "box.vsl").string()})) return;
+      auto v = vsl::CompiledVessel::Build(c, "Box", {});
+      if (!v) return;
+      built[i] = 1;
+      const auto& f = v->functions();
+      std::vector<double> in(f.inputs.size(), 0.25), out(6);
+      v->Total(in.data(), f.param_values.data(), out.data());
+      results[i] = out;
+    });
+  for (auto& t : threads) t.join();
+  for (size_t i = 0; i < results.size(); ++i) {
+    CHECK(built[i] == 1);
+    CHECK(results[i] == results[0]);
+  }
+  CHECK(Entries(cache.path) == 2);
+  int temporaries = 0;
+  for (const auto& e : fs::directory_iterator(cache.path)) temporaries += e.path().extension() == ".tmp";
+  CHECK(temporaries == 0);
+}
+
+TEST_CASE("an unusable cache folder costs time, not the run", "[cache]") {
+  Folder sources("sources_unusable"), blocker("unusable");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  // A folder below a regular file cannot be made, even by root.
+  std::ofstream(blocker.path / "file") << "not a folder";
+  Built b = Build(sources.path / "box.vsl", (blocker.path / "file" / "vsl").string());
+  CHECK_FALSE(b.v->from_cache());
+  REQUIRE(b.notices.size() >= 1);
+  CHECK(b.notices[0].find("cannot create the compiled-code cache folder") != std::string::npos);
+  CHECK(b.c->diagnostics().error_count() == 0);
+}
+
+TEST_CASE("the cache keeps under its size cap, dropping the least recently used", "[cache]") {
+  Folder cache("cap");
+  vsl::ObjectCodeCache small(cache.path.string(), nullptr, "salt", 2500);
+  const std::string object(1000, 'x');
+  small.Store(std::string(64, 'a'), object);
+  small.Store(std::string(64, 'b'), object);
+  // Make 'a' the more recently used one.
+  fs::last_write_time(cache.path / (std::string(64, 'b') + ".o"), fs::file_time_type::clock::now() - std::chrono::hours(1));
+  REQUIRE(small.Load(std::string(64, 'a')));
+  small.Store(std::string(64, 'c'), object);
+  CHECK(fs::exists(cache.path / (std::string(64, 'a') + ".o")));
+  CHECK_FALSE(fs::exists(cache.path / (std::string(64, 'b') + ".o")));
+  CHECK(fs::exists(cache.path / (std::string(64, 'c') + ".o")));
+  int removed = 0;
+  std::string error;
+  REQUIRE(vsl::ObjectCodeCache::Clear(cache.path.string(), &removed, &error));
+  CHECK(removed == 2);
+}
