@@ -12,4 +12,5 @@ void AddEvalCommand(CLI::App& app, int* status);
 void AddSolveCommand(CLI::App& app, int* status);
 void AddSimulateCommand(CLI::App& app, int* status);
 void AddHydrostaticsCommand(CLI::App& app, int* status);
+void AddCacheCommand(CLI::App& app, int* status);
 }  // namespace vsl::cli

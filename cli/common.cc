@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "compiler/object_cache.h"
+
 namespace vsl::cli {
 
 std::string StdlibDir() {
@@ -10,8 +12,15 @@ std::string StdlibDir() {
   return VSL_STDLIB_DIR;
 }
 
+namespace {
+bool use_code_cache = true;
+}  // namespace
+
+void UseCodeCache(bool use) { use_code_cache = use; }
+
 std::unique_ptr<Compilation> MakeCompilation() {
   CompileOptions o = CompileOptions::WithStdlib(StdlibDir());
+  if (use_code_cache) o.code_cache = ObjectCodeCache::DefaultFolder();
   return std::make_unique<Compilation>(o, [](const Diagnostic& d) { std::cerr << Render(d); });
 }
 

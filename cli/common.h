@@ -14,8 +14,11 @@ namespace vsl::cli {
 // The folder of the bundled .vsl modules: $VSL_STDLIB, else the one this build was made from.
 std::string StdlibDir();
 
-// A compilation whose diagnostics go to stderr, with the prelude and the search path set.
+// A compilation whose diagnostics go to stderr, with the prelude and the search path set,
+// and the compiled-code cache of ObjectCodeCache::DefaultFolder() unless UseCodeCache(false)
+// (the command line's --no-cache) turned it off.
 std::unique_ptr<Compilation> MakeCompilation();
+void UseCodeCache(bool use);
 
 void PrintError(const std::string& message);
 

@@ -15,6 +15,13 @@ int main(int argc, char** argv) {
   vsl::cli::InstallSignalHandlers();
   CLI::App app{"VSL: force models of ships and yachts, compiled and solved"};
   app.require_subcommand(1);
+  // Accepted before or after the subcommand (fallthrough). It is read from argv before the
+  // commands run, since they run inside parse().
+  bool no_cache = false;  // (the value is read from argv below)
+  app.add_flag("--no-cache", no_cache, "compile every vessel afresh: neither read nor fill the compiled-code cache");
+  app.fallthrough();
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--no-cache") == 0) vsl::cli::UseCodeCache(false);
   int status = 0;
   vsl::cli::AddCheckCommand(app, &status);
   vsl::cli::AddCompileCommand(app, &status);
@@ -22,6 +29,7 @@ int main(int argc, char** argv) {
   vsl::cli::AddSolveCommand(app, &status);
   vsl::cli::AddSimulateCommand(app, &status);
   vsl::cli::AddHydrostaticsCommand(app, &status);
+  vsl::cli::AddCacheCommand(app, &status);
   // The commands run inside parse(). Whatever a library throws past them ends here as a
   // sentence and exit 1, never as an abort.
   try {

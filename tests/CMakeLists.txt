@@ -37,3 +37,13 @@ add_test(NAME outputs_tests COMMAND outputs_tests)
 
 # The front end under a mutation fuzzer.
 add_subdirectory(fuzz)
+
+# The compiled-code cache through the vsl command: racing processes, warm and --no-cache runs
+# byte-identical, `vsl cache clear`.
+add_test(NAME cache_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cache_cli_test.sh $<TARGET_FILE:vsl>
+         ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cache_cli)
+
+# Every test that runs the vsl executable uses a compiled-code cache of the build tree's, never
+# the user's ($XDG_CACHE_HOME/vsl); cache_cli sets its own.
+get_property(vsl_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${vsl_tests} APPEND PROPERTY ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-code-cache")

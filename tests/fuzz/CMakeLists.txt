@@ -8,3 +8,6 @@ add_dependencies(fuzz_test vsl)
 foreach(part check eval exec)
   add_test(NAME fuzz/${part} COMMAND fuzz_test "[${part}]")
 endforeach()
+# fuzz/exec runs the vsl executable: the build tree's compiled-code cache, not the user's.
+get_property(vsl_fuzz_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${vsl_fuzz_tests} APPEND PROPERTY ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-code-cache")
