@@ -3,7 +3,11 @@ add_library(vsl_hand_written STATIC hand_written.cc hand_written_mariner.cc)
 # The baseline is compiled at -O2 whatever the build type, as the JIT's pipeline is.
 target_compile_options(vsl_hand_written PRIVATE -O2)
 
+add_executable(hand_written_mariner hand_written_mariner_main.cc)
+target_link_libraries(hand_written_mariner PRIVATE vsl_hand_written)
+
 add_executable(vsl_bench vsl_bench.cc)
 target_link_libraries(vsl_bench PRIVATE vsl_study vsl_hand_written fmt::fmt)
-target_compile_definitions(vsl_bench PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSL_BINARY="$<TARGET_FILE:vsl>")
-add_dependencies(vsl_bench vsl)
+target_compile_definitions(vsl_bench PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSL_BINARY="$<TARGET_FILE:vsl>"
+  HAND_WRITTEN_MARINER="$<TARGET_FILE:hand_written_mariner>" VSL_BENCH_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(vsl_bench vsl hand_written_mariner)

@@ -50,11 +50,13 @@ void Derivatives(const double* s, double order, double* d) {
 
 }  // namespace
 
-MarinerRun HandWrittenMarinerTurn(double rudder_mss_rad, double h, double duration) {
+MarinerRun HandWrittenMarinerTurn(double rudder_mss_rad, double h, double duration,
+                                  std::vector<MarinerSample>* samples, long sample_every) {
   double s[7] = {0, 0, 0, 0, 0, 0, 0}, k1[7], k2[7], k3[7], k4[7], t[7];
   MarinerRun out;
   bool passed_180 = false;
   const long steps = std::lround(duration / h);
+  if (samples) samples->push_back({0.0, s[3], s[4], s[5], s[2], s[6]});
   for (long i = 0; i < steps; ++i) {
     Derivatives(s, rudder_mss_rad, k1);
     for (int j = 0; j < 7; ++j) t[j] = s[j] + 0.5 * h * k1[j];
@@ -64,6 +66,7 @@ MarinerRun HandWrittenMarinerTurn(double rudder_mss_rad, double h, double durati
     for (int j = 0; j < 7; ++j) t[j] = s[j] + h * k3[j];
     Derivatives(t, rudder_mss_rad, k4);
     for (int j = 0; j < 7; ++j) s[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    if (samples && (i + 1) % sample_every == 0) samples->push_back({(i + 1) * h, s[3], s[4], s[5], s[2], s[6]});
     if (!passed_180 && std::fabs(s[5]) >= M_PI) {
       passed_180 = true;
       out.min_y_at_180 = s[4];

@@ -4,7 +4,8 @@
 //   2. source to callable function for the ten-module vessel of bench/ten_modules.vsl.
 //   3. solver and integrator overhead on compiled models against their force evaluations.
 //   4. a Mariner turning circle against the same model and RK4 written by hand.
-//   5. whole-process time of `vsl check` and `vsl eval` on the bundled box.
+//   5. whole-process time of `vsl check` and `vsl eval` on the bundled box, and of issue 16's
+//      jobs (Mariner turn, YD-41 polar) cold and warm against a hand-written process.
 //   6. a yacht's tack (models/dyna10.vsl, study tack): the approach solve, the integration, and
 //      the same run's force evaluations alone; and the whole process.
 // `vsl_bench mariner` (or any of evaluation, compile, runtime, mariner, process, tack) runs one.
@@ -358,18 +359,40 @@ int YachtTack() {
 }
 
 int WholeProcesses() {
-  // 5. Whole processes.
+  // 5. Whole processes: start-up and the small jobs, then issue 16's two jobs cold (an empty
+  //    compiled-code cache before every run) and warm, beside the hand-written Mariner process.
   std::string vsl = VSL_BINARY;
   std::string box = std::string(VSL_SOURCE_DIR) + "/models/examples/box.vsl";
+  const std::string cache = std::string(VSL_BENCH_DIR) + "/process-cache";
+  const std::string env = "XDG_CACHE_HOME=" + cache + " ";
+  const std::string cold = "rm -rf " + cache + " && " + env;
   double check = ProcessMs(vsl + " check " + box);
-  double eval = ProcessMs(vsl + " eval " + box + " --vessel Box --state z=0.4m");
+  double eval = ProcessMs(env + vsl + " eval " + box + " --vessel Box --state z=0.4m");
   double eval_i = ProcessMs(vsl + " eval " + box + " --vessel Box --state z=0.4m --interp");
   double trivial = ProcessMs(vsl + " --help");
   std::cout << "\nwhole process (median of 10)\n";
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl --help (start-up)", trivial);
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl check box.vsl", check);
-  std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl eval box.vsl (JIT)", eval);
+  std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl eval box.vsl (JIT, warm)", eval);
   std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "vsl eval box.vsl --interp", eval_i);
+
+  const std::string csv = std::string(VSL_BENCH_DIR) + "/process.csv";
+  const double hand = ProcessMs(std::string(HAND_WRITTEN_MARINER) + " " + csv);
+  const std::string turn = vsl + " simulate " + VSL_SOURCE_DIR + "/models/mariner.vsl --study turn20_starboard -o " + csv;
+  const std::string polar = vsl + " solve " + VSL_SOURCE_DIR + "/models/yd41.vsl --study vpp -o " + csv +
+                            " --polar " + std::string(VSL_BENCH_DIR) + "/process_polar.csv";
+  const double turn_cold = ProcessMs(cold + turn), turn_warm = ProcessMs(env + turn);
+  const double polar_cold = ProcessMs(cold + polar), polar_warm = ProcessMs(env + polar);
+  std::cout << "\nissue 16's jobs, whole process with a CSV (median of 10; cold = empty cache)\n";
+  std::cout << fmt::format("  {:<40} {:>9.1f} ms  {:>6.2f}x\n", "hand-written C++ Mariner turn", hand, 1.0);
+  std::cout << fmt::format("  {:<40} {:>9.1f} ms  {:>6.2f}x   (target 33 ms)\n", "Mariner 20 deg turn, warm", turn_warm,
+                           turn_warm / hand);
+  std::cout << fmt::format("  {:<40} {:>9.1f} ms  {:>6.2f}x   (target 66 ms)\n", "Mariner 20 deg turn, cold", turn_cold,
+                           turn_cold / hand);
+  std::cout << fmt::format("  {:<40} {:>9.1f} ms  {:>6.2f}x   (target 150 ms)\n", "YD-41 polar, warm", polar_warm,
+                           polar_warm / hand);
+  std::cout << fmt::format("  {:<40} {:>9.1f} ms  {:>6.2f}x   (target 300 ms)\n", "YD-41 polar, cold", polar_cold,
+                           polar_cold / hand);
   return 0;
 }
 
