@@ -11,6 +11,8 @@ add_library(vsl_hydrostatics STATIC
   floating.cc
   gz_curve.cc
   curves_of_form.cc
+  lewis.cc
+  strip_added_mass.cc
 )
 target_link_libraries(vsl_hydrostatics PUBLIC vsl_base Eigen3::Eigen PRIVATE vsl_plot vsl_io fmt::fmt)
 
@@ -27,6 +29,8 @@ add_executable(hydrostatics_tests
   gz_curve_test.cc
   curves_of_form_test.cc
   yacht_test.cc
+  lewis_test.cc
+  strip_added_mass_test.cc
 )
 target_link_libraries(hydrostatics_tests PRIVATE vsl_hydrostatics Catch2::Catch2WithMain)
 add_test(NAME hydrostatics_tests COMMAND hydrostatics_tests)
