@@ -5,6 +5,7 @@
 
 #include "runtime/hydrostatics/hydrostatics.h"
 #include "runtime/hydrostatics/offsets.h"
+#include "runtime/hydrostatics/strip_added_mass.h"
 
 namespace vsl::study {
 
@@ -80,28 +81,85 @@ Evaluated Evaluate(const hydro::Hull& hull, double z, double phi, double theta) 
   return e;
 }
 
+// The strip-theory added masses (strip_added_mass.h) at heave z and trim theta, upright, per
+// unit density (the module multiplies by rho), with central differences in z and theta: the
+// strip integrals are piecewise smooth (a station wetting, a section reaching the Lewis
+// range's edge), and a microstep stays inside one piece.
+enum AddedMassEntry { k11, k22, k33, k44, k55, k66, k24, k26, k35, k46, kAddedMassCount };
+const char* kAddedMassNames[kAddedMassCount] = {
+    "hull_added_mass_11", "hull_added_mass_22", "hull_added_mass_33", "hull_added_mass_44", "hull_added_mass_55",
+    "hull_added_mass_66", "hull_added_mass_24", "hull_added_mass_26", "hull_added_mass_35", "hull_added_mass_46"};
+
+struct AddedMassEvaluated {
+  std::array<double, kAddedMassCount> value{};
+  std::array<std::array<double, 2>, kAddedMassCount> grad{};
+};
+
+std::array<double, kAddedMassCount> AddedMassValues(const hydro::Hull& hull, double z, double theta) {
+  hydro::StripAddedMassOptions opt;
+  opt.water_density_kg_m3 = 1.0;
+  hydro::StripAddedMass m;
+  hydro::EvaluateStripAddedMass(hull, hydro::FloatingStateFromHeave(z, 0.0, theta).dz_m, theta, opt, &m);
+  return {m.m11_kg, m.m22_kg, m.m33_kg, m.m44_kg_m2, m.m55_kg_m2, m.m66_kg_m2,
+          m.m24_kg_m, m.m26_kg_m, m.m35_kg_m, m.m46_kg_m2};
+}
+
+AddedMassEvaluated EvaluateAddedMass(const hydro::Hull& hull, const double* args) {
+  AddedMassEvaluated e;
+  e.value = AddedMassValues(hull, args[0], args[1]);
+  const double step = 1e-6;
+  for (int c = 0; c < 2; ++c) {
+    double s[2] = {args[0], args[1]};
+    s[c] += step;
+    auto plus = AddedMassValues(hull, s[0], s[1]);
+    s[c] -= 2 * step;
+    auto minus = AddedMassValues(hull, s[0], s[1]);
+    for (int q = 0; q < kAddedMassCount; ++q) e.grad[q][c] = (plus[q] - minus[q]) / (2 * step);
+  }
+  return e;
+}
+
 struct Context {
   const hydro::Hull* hull;
   int quantity;
 };
 
-// One evaluation per state and thread: the functions of one force evaluation share it.
-const Evaluated& Cached(const hydro::Hull& hull, const double* args) {
+// One evaluation per state and thread: the functions of one force evaluation share it. Each
+// instantiation (one per kind of quantity) keeps its own cache.
+template <int kArgs, typename Value, Value (*kEvaluate)(const hydro::Hull&, const double*)>
+const Value& Cached(const hydro::Hull& hull, const double* args) {
   thread_local const hydro::Hull* last_hull = nullptr;
-  thread_local double last[3] = {NAN, NAN, NAN};
-  thread_local Evaluated cached;
-  if (last_hull != &hull || last[0] != args[0] || last[1] != args[1] || last[2] != args[2]) {
-    cached = Evaluate(hull, args[0], args[1], args[2]);
+  thread_local std::array<double, kArgs> last = [] {
+    std::array<double, kArgs> a;
+    a.fill(NAN);
+    return a;
+  }();
+  thread_local Value cached;
+  bool same = last_hull == &hull;
+  for (int k = 0; k < kArgs; ++k) same = same && last[k] == args[k];
+  if (!same) {
+    cached = kEvaluate(hull, args);
     last_hull = &hull;
-    for (int k = 0; k < 3; ++k) last[k] = args[k];
+    for (int k = 0; k < kArgs; ++k) last[k] = args[k];
   }
   return cached;
 }
 
+Evaluated EvaluateForm(const hydro::Hull& hull, const double* args) {
+  return Evaluate(hull, args[0], args[1], args[2]);
+}
+
 double Call(void* ctx, const double* args, double* partials) {
   const Context& c = *static_cast<const Context*>(ctx);
-  const Evaluated& e = Cached(*c.hull, args);
+  const Evaluated& e = Cached<3, Evaluated, &EvaluateForm>(*c.hull, args);
   for (int k = 0; k < 3; ++k) partials[k] = e.grad[c.quantity][k];
+  return e.value[c.quantity];
+}
+
+double CallAddedMass(void* ctx, const double* args, double* partials) {
+  const Context& c = *static_cast<const Context*>(ctx);
+  const AddedMassEvaluated& e = Cached<2, AddedMassEvaluated, &EvaluateAddedMass>(*c.hull, args);
+  for (int k = 0; k < 2; ++k) partials[k] = e.grad[c.quantity][k];
   return e.value[c.quantity];
 }
 
@@ -129,10 +187,15 @@ std::unique_ptr<HullFunctions> HullFunctions::Load(const std::string& path, doub
 
 std::map<std::string, ExternBinding> HullFunctions::Bindings() {
   // The contexts live as long as this object: compiled code holds their addresses.
-  if (contexts_.empty())
+  // Contexts 0 .. kCount - 1 serve the form functions, the next kAddedMassCount the added masses.
+  if (contexts_.empty()) {
     for (int q = 0; q < kCount; ++q) contexts_.push_back(std::make_shared<Context>(Context{hull_.get(), q}));
+    for (int q = 0; q < kAddedMassCount; ++q) contexts_.push_back(std::make_shared<Context>(Context{hull_.get(), q}));
+  }
   std::map<std::string, ExternBinding> b;
   for (int q = 0; q < kCount; ++q) b[kNames[q]] = ExternBinding{&Call, contexts_[q].get()};
+  for (int q = 0; q < kAddedMassCount; ++q)
+    b[kAddedMassNames[q]] = ExternBinding{&CallAddedMass, contexts_[kCount + q].get()};
   return b;
 }
 

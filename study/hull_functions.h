@@ -2,7 +2,9 @@
 // evaluated at the state (z, phi, theta) that compiled code asks for.
 //
 // The volume and its moments come with the engine's analytic derivatives; the form parameters
-// (LWL, C_P, ...) with central differences of the same integrals. One evaluation
+// (LWL, C_P, ...) with central differences of the same integrals. The added masses of strip
+// theory (runtime/hydrostatics/strip_added_mass.h, upright, per unit density) take (z, theta)
+// and come with central differences in both. One evaluation
 // serves every function called at the same state (a cache per thread), since a compiled
 // vessel asks for several of them at once.
 #pragma once

@@ -1,8 +1,9 @@
 // Lewis sections: a ship section's two-dimensional added masses from its half-beam, draught and
 // area, by the conformal map of the unit circle onto the Lewis form (Lewis 1929), with the
-// coefficients' inversion of Journee & Massie (2001, ch. 4), the sway-roll coupling and the
-// roll inertia derived from the same map (Korotkin 2009, section 2.4 and ch. 5, for the roll on
-// a free surface). strip_added_mass.h integrates them along a hull.
+// coefficients' inversion of Journee & Massie (2001, the chapter on potential coefficients),
+// and the sway-roll coupling and roll inertia derived from the same map (the roll on a free
+// surface as Korotkin 2009, section 2.4 and ch. 5, takes it). strip_added_mass.h integrates
+// them along a hull.
 //
 // Mapping. In the section's plane, y horizontal and d depth below the waterline (down),
 //   y + i d = M (zeta + a1 / zeta + a3 / zeta^3),  zeta = e^{i theta} on the unit circle,

@@ -1,9 +1,9 @@
 // Strip theory: the added-mass matrix of a hull from its offsets, each station's immersed
 // section taken as a Lewis form (lewis.h) and the sectional values integrated along the hull
-// (Journee & Massie 2001, ch. 4 and 7), about the hull's reference point o (HullOptions: the
-// vessel's origin, on the design waterline). The surge added mass, which strip theory does not
-// give, is that of the equivalent prolate spheroid (Lamb 1932, section 373), as Hochkirch &
-// Brandt take it.
+// (Journee & Massie 2001, the chapter on potential coefficients), about the hull's reference
+// point o (HullOptions: the vessel's origin, on the design waterline). The surge added mass,
+// which strip theory does not give, is that of the equivalent prolate spheroid (Lamb 1932,
+// section 373), as Hochkirch & Brandt take it.
 //
 // Method. At sinkage dz and trim theta each station's section is clipped by the waterline's
 // trace in its plane (section.h); its draught T (deepest point below that line), waterline beam
