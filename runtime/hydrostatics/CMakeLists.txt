@@ -13,6 +13,7 @@ add_library(vsl_hydrostatics STATIC
   curves_of_form.cc
   lewis.cc
   strip_added_mass.cc
+  particulars_hull.cc
 )
 target_link_libraries(vsl_hydrostatics PUBLIC vsl_base Eigen3::Eigen PRIVATE vsl_plot vsl_io fmt::fmt)
 
@@ -31,6 +32,7 @@ add_executable(hydrostatics_tests
   yacht_test.cc
   lewis_test.cc
   strip_added_mass_test.cc
+  particulars_hull_test.cc
 )
 target_link_libraries(hydrostatics_tests PRIVATE vsl_hydrostatics Catch2::Catch2WithMain)
 add_test(NAME hydrostatics_tests COMMAND hydrostatics_tests)
