@@ -1,5 +1,5 @@
-# Rudder orders (fixed, turning circle, zig-zag, pull-out, PID autopilot, tack), the rudder
-# servo, IMO MSC.137(76) / MSC/Circ.1053 manoeuvring metrics and the standard plots of a
+# Rudder orders (fixed, turning circle, zig-zag, pull-out, PID autopilot, tack, the manual helm
+# with its recordings, the Linux joystick), the rudder servo, IMO MSC.137(76) / MSC/Circ.1053 manoeuvring metrics and the standard plots of a
 # manoeuvre (drawn by vsl_plot).
 # Pure C++: the time integrator calls the orders through Steering, and hands its samples to
 # the metrics.
@@ -7,7 +7,10 @@ add_library(vsl_manoeuvre STATIC
   autopilot.cc
   circle_fit.cc
   compliance.cc
+  helm_record.cc
+  joystick.cc
   manoeuvre_plots.cc
+  manual_helm.cc
   metrics.cc
   orders.cc
   rudder.cc
@@ -23,7 +26,9 @@ add_executable(manoeuvre_tests
   autopilot_test.cc
   circle_fit_test.cc
   compliance_test.cc
+  joystick_test.cc
   manoeuvre_plots_test.cc
+  manual_helm_test.cc
   metrics_test.cc
   orders_test.cc
   rudder_test.cc

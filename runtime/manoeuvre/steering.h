@@ -85,6 +85,14 @@ class Steering {
     };
   }
 
+  // Puts `wrap(order)` in the order's place (a ManualHelm around the study's order); the
+  // steering's other state is unchanged.
+  void WrapOrder(const std::function<std::unique_ptr<RudderOrder>(std::unique_ptr<RudderOrder>)>& wrap) {
+    order_ = wrap(std::move(order_));
+  }
+  // The rudder angle at the last Sample(), rad.
+  double sampled_rudder_rad() const { return hold_.rudder_rad; }
+
   RudderOrder& order() { return *order_; }
   const RudderOrder& order() const { return *order_; }
   const Rudder& rudder() const { return rudder_; }
