@@ -5,5 +5,9 @@ target_compile_definitions(vsl_cli PUBLIC VSL_STDLIB_DIR="${VSL_STDLIB_DIR}")
 target_link_libraries(vsl_cli PUBLIC vsl_study)
 
 add_executable(vsl vsl_main.cc check_command.cc eval_command.cc solve_command.cc simulate_command.cc
-  hydrostatics_command.cc)
-target_link_libraries(vsl PRIVATE vsl_cli vsl_plot vsl_io CLI11::CLI11 fmt::fmt)
+  hydrostatics_command.cc steer.cc steer_view.cc)
+# ncurses draws the live view of `--steer keyboard` (cli/steer_view.h says why this library).
+set(CURSES_NEED_NCURSES TRUE)
+find_package(Curses REQUIRED)
+target_include_directories(vsl PRIVATE ${CURSES_INCLUDE_DIRS})
+target_link_libraries(vsl PRIVATE vsl_cli vsl_plot vsl_io CLI11::CLI11 fmt::fmt ${CURSES_LIBRARIES})

@@ -15,6 +15,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/interruption.h"
+#include "cli/steer.h"
 #include "fmt/core.h"
 #include "runtime/core/integrator.h"
 #include "runtime/io/output_file.h"
@@ -47,6 +48,7 @@ struct SimArgs {
   std::vector<std::string> set;
   double realtime = -1;
   bool interp = false, forces = false;
+  SteerArgs steer;
 };
 
 }  // namespace
@@ -65,6 +67,7 @@ void AddSimulateCommand(CLI::App& app, int* status) {
   cmd->add_flag("--forces", a->forces,
                 "add the force of every module (keel.F_Y_N, ...; with the added-mass terms of the "
                 "accelerations) and every module output to the series");
+  AddSteerOptions(cmd, &a->steer);
   cmd->callback([a, status] {
     *status = 1;
     std::string error;
@@ -85,7 +88,9 @@ void AddSimulateCommand(CLI::App& app, int* status) {
     // Ctrl-C from here until the files are written stops the run and keeps its samples.
     InterruptibleRun interruptible;
     plan.simulation.stop = StopFlag();
-    InstationaryRun run = RunInstationary(plan, *v, c->program(), d);
+    std::unique_ptr<SteeredRun> steered;
+    if (a->steer.active() && !(steered = SteeredRun::Open(a->steer, &error))) return PrintError(error);
+    InstationaryRun run = steered ? steered->Run(plan, *v, c->program(), d) : RunInstationary(plan, *v, c->program(), d);
     if (!run.ok) {
       d.Error(desc->range, run.message);
       return;

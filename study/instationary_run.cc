@@ -63,7 +63,7 @@ bool AddedMassIsConstant(const VesselFunctions& f) {
 }
 
 InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVessel& v, const Program& program,
-                                Diagnostics& d) {
+                                Diagnostics& d, const RunAttachment& attach) {
   InstationaryRun run;
   InstationaryPlan plan = plan_in;
   const rt::ForceModel& model = *v.model;
@@ -151,6 +151,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
   if (simulation.adaptive && steering && simulation.max_step == 0.0 &&
       std::isfinite(plan.rudder_rate) && plan.rudder_rate > 0.0)
     simulation.max_step = man::DegToRad(1.0) / plan.rudder_rate;
+  if (attach && !attach(steering.get(), &mp, &simulation, &run.message)) return run;
   run.result = rt::Simulate(mp, simulation);
   run.params = mp.params;
   if (run.result.status == rt::SimulationStatus::kInvalidInput) {

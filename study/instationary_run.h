@@ -3,6 +3,7 @@
 // of the manoeuvre.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,10 @@
 #include "runtime/manoeuvre/time_series.h"
 #include "study/study_plan.h"
 #include "study/vessel_setup.h"
+
+namespace vsl::rt::manoeuvre {
+class Steering;
+}
 
 namespace vsl::study {
 
@@ -31,9 +36,16 @@ bool AddedMassIsConstant(const VesselFunctions& f);
 // Whether the plan's rudder order can be made (its arguments, limits and rates), as a run makes it.
 bool CheckRudderOrder(const InstationaryPlan& plan, std::string* error);
 
+// What a steered run (cli/steer.h) adds just before the integration: given the steering made
+// from the study's rudder order (null when the study has none), the motion problem and the
+// options, it may wrap the order (a manual helm), add to the sampled control (a live view, the
+// pacing) and set a stop flag. False, with a sentence in *error, refuses the run.
+using RunAttachment = std::function<bool(rt::manoeuvre::Steering* steering, rt::MotionProblem* problem,
+                                         rt::SimulationOptions* options, std::string* error)>;
+
 // `program` is needed for the approach study; `print` plays the run at plan.realtime.
 InstationaryRun RunInstationary(const InstationaryPlan& plan, const LoadedVessel& v, const Program& program,
-                                Diagnostics& d);
+                                Diagnostics& d, const RunAttachment& attach = {});
 
 // Adds to the series (rt::SimulationTable of run.result, a row per sample) the six force
 // components of every module instance ("keel.F_Y_N", "keel.M_Z_Nm", as `vsl solve` names them)

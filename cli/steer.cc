@@ -1,0 +1,334 @@
+#include "cli/steer.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "CLI/CLI.hpp"
+#include "cli/steer_view.h"
+#include "fmt/core.h"
+#include "runtime/io/output_file.h"
+#include "runtime/manoeuvre/helm_record.h"
+#include "runtime/manoeuvre/joystick.h"
+#include "runtime/manoeuvre/manual_helm.h"
+#include "runtime/manoeuvre/steering.h"
+
+namespace vsl::cli {
+
+namespace {
+
+namespace man = rt::manoeuvre;
+
+bool ReadText(const std::string& path, std::string* text, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = fmt::format("cannot read the recording '{}'", path);
+    return false;
+  }
+  std::stringstream s;
+  s << in.rdbuf();
+  *text = s.str();
+  return true;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// The wall-clock pacing of a live run at a time scale the person changes and pauses: At(t)
+// returns when the wall clock has reached simulated time t. A change of scale or a pause takes
+// effect from the simulated time reached (it re-anchors), so it never makes the run race to
+// catch up. It only waits: the simulation's numbers do not depend on it.
+class Pacer {
+ public:
+  explicit Pacer(double scale) : scale_(scale) {}
+
+  // How far behind the wall clock the run is at t, s (0 when on time). `abort` ends a wait.
+  double At(double t, const std::atomic<bool>& abort) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!anchored_) Anchor(t);
+    double behind = 0;
+    while (!released_ && !abort.load(std::memory_order_relaxed)) {
+      const auto now = Clock::now();
+      // Short waits: a pause, a new scale or a quit is seen within 0.1 s.
+      if (paused_) {
+        changed_.wait_for(lock, std::chrono::milliseconds(100));
+        continue;
+      }
+      const auto target = anchor_wall_ + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>((t - anchor_t_) / scale_));
+      if (now >= target) {
+        behind = std::chrono::duration<double>(now - target).count();
+        break;
+      }
+      changed_.wait_until(lock, std::min(target, now + std::chrono::milliseconds(100)));
+    }
+    last_t_ = t;
+    return behind;
+  }
+  void ScaleBy(double factor) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    scale_ = std::clamp(scale_ * factor, 1.0 / 64, 1024.0);
+    Anchor(last_t_);
+    changed_.notify_all();
+  }
+  void TogglePause() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    paused_ = !paused_;
+    Anchor(last_t_);
+    changed_.notify_all();
+  }
+  // No more waiting (the run is quitting).
+  void Release() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    released_ = true;
+    changed_.notify_all();
+  }
+  double scale() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return scale_;
+  }
+  bool paused() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return paused_;
+  }
+
+ private:
+  void Anchor(double t) {
+    anchor_t_ = t;
+    anchor_wall_ = Clock::now();
+    anchored_ = true;
+  }
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  double scale_;
+  bool paused_ = false, released_ = false, anchored_ = false;
+  double anchor_t_ = 0, last_t_ = 0;
+  Clock::time_point anchor_wall_;
+};
+
+class Steered : public SteeredRun, public SteerControls {
+ public:
+  explicit Steered(const SteerArgs& args) : args_(args) {}
+
+  bool Open(std::string* error) {
+    if (!args_.record.empty() && !io::CheckOutputs({args_.record}, error)) return false;
+    if (!args_.replay.empty()) {
+      if (!args_.steer.empty()) {
+        *error = "--replay plays recorded inputs; it does not take --steer as well";
+        return false;
+      }
+      std::string text;
+      std::vector<man::DatedHelmInput> inputs;
+      if (!ReadText(args_.replay, &text, error) || !man::ParseHelmRecord(text, args_.replay, &inputs, error))
+        return false;
+      replay_ = std::make_shared<man::HelmReplay>(std::move(inputs));
+      source_ = replay_;
+      return true;
+    }
+    queue_ = std::make_shared<man::HelmQueue>();
+    source_ = queue_;
+    if (args_.steer.empty()) return true;  // --record alone: the study's own run, nothing to record
+    if (args_.steer == "keyboard") {
+      if (!TerminalAvailable(error)) return false;
+      view_ = true;
+      return true;
+    }
+    if (args_.steer == "joystick" || args_.steer.rfind("joystick:", 0) == 0) {
+      const std::string path = args_.steer == "joystick" ? "/dev/input/js0" : args_.steer.substr(9);
+      man::JoystickHandlers h;
+      h.rudder = [this](double deflection) {
+        const double limit = limit_deg_.load();
+        if (limit > 0) queue_->Push({man::HelmInput::Kind::kOrder, deflection * limit});
+      };
+      // The buttons do what the keys do: centre, autopilot, pause, faster, slower, quit.
+      h.button = [this](int button) {
+        switch (button) {
+          case 0: Centre(); break;
+          case 1: {
+            const bool engage = !joystick_pilot_.load();
+            joystick_pilot_.store(engage);
+            Autopilot(engage);
+            break;
+          }
+          case 2: TogglePause(); break;
+          case 3: ScaleBy(2.0); break;
+          case 4: ScaleBy(0.5); break;
+          case 5: Quit(); break;
+          default: break;
+        }
+      };
+      h.lost = [this](const std::string& message) {
+        if (view_) frames_.SetMessage(message);
+        else std::cerr << "vsl: " << message << "\n";
+      };
+      std::string why;
+      view_ = TerminalAvailable(&why);  // the view is optional with a joystick
+      joystick_ = man::JoystickReader::Open(path, {}, h, error);
+      return joystick_ != nullptr;
+    }
+    *error = fmt::format("--steer {}: the choices are keyboard, joystick and joystick:PATH", args_.steer);
+    return false;
+  }
+
+  study::InstationaryRun Run(study::InstationaryPlan plan, const study::LoadedVessel& v, const Program& program,
+                             Diagnostics& d) override {
+    // The pacing is the helm's own (it pauses and changes scale); the study's playback is off.
+    // A replay runs at full speed; a live run at the study's or --realtime's scale, else 1.
+    const bool live = !args_.steer.empty();
+    if (live) pacer_ = std::make_unique<Pacer>(plan.realtime > 0 ? plan.realtime : 1.0);
+    plan.realtime = 0;
+    title_ = "VSL  " + v.desc->name + ": steering by hand (" + args_.steer + ")";
+    study::InstationaryRun run;
+    auto simulate = [&] {
+      run = study::RunInstationary(plan, v, program, d, [this](auto* s, auto* p, auto* o, auto* e) {
+        return Attach(s, p, o, e);
+      });
+      frames_.Finish();
+    };
+    if (view_) {
+      // The simulation on its own thread; the view on this one, until the run ends.
+      std::thread simulation(simulate);
+      stats_ = RunSteerView(title_, frames_, *this);
+      simulation.join();
+      std::cerr << fmt::format("vsl: the view redrew at {:.1f} Hz; the run went at {:.2f} x real time\n",
+                               stats_.redraw_hz, stats_.realtime_factor);
+    } else {
+      simulate();
+    }
+    joystick_.reset();
+    Finish(&run);
+    return run;
+  }
+
+  // SteerControls, from the view's (or the joystick's) thread.
+  void Nudge(double deg) override { queue_->Push({man::HelmInput::Kind::kNudge, deg}); }
+  void Centre() override { queue_->Push({man::HelmInput::Kind::kCentre, 0.0}); }
+  void Autopilot(bool engage) override {
+    queue_->Push({engage ? man::HelmInput::Kind::kAutopilotOn : man::HelmInput::Kind::kAutopilotOff, 0.0});
+  }
+  void ScaleBy(double factor) override {
+    if (pacer_) pacer_->ScaleBy(factor);
+  }
+  void TogglePause() override {
+    if (pacer_) pacer_->TogglePause();
+  }
+  void Quit() override {
+    queue_->Push({man::HelmInput::Kind::kQuit, 0.0});
+    if (pacer_) pacer_->Release();
+  }
+  double scale() const override { return pacer_ ? pacer_->scale() : 0.0; }
+  bool paused() const override { return pacer_ && pacer_->paused(); }
+
+ private:
+  bool Attach(man::Steering* steering, rt::MotionProblem* problem, rt::SimulationOptions* options,
+              std::string* error) {
+    if (!steering) {
+      *error = "steering by hand (--steer, --replay, --record) takes over a study's rudder order, and this study "
+               "gives none (rudder_order = ...)";
+      return false;
+    }
+    man::ManualHelm::Options ho;
+    ho.rudder_limit_rad = steering->rudder().options().angle_limit_rad;
+    limit_deg_.store(man::RadToDeg(ho.rudder_limit_rad));
+    steering->WrapOrder([&](std::unique_ptr<man::RudderOrder> study_order) {
+      auto helm = std::make_unique<man::ManualHelm>(std::move(study_order), ho, source_);
+      helm_ = helm.get();
+      return helm;
+    });
+    // The helm's quit ends the run at the next output sample, through the stop flag the
+    // integrator reads; a signal still does too.
+    signal_stop_ = options->stop;
+    options->stop = &stop_;
+    start_ = Clock::now();
+    rt::SampledControl inner = std::move(problem->sampled_control);
+    problem->sampled_control = [this, inner, steering](double t, const double* s) {
+      if (inner) inner(t, s);
+      // The run's steering, and the helm in it, end with the run: what is kept is copied now.
+      const auto& applied = helm_->applied();
+      if (applied.size() > record_.size()) record_.insert(record_.end(), applied.begin() + record_.size(), applied.end());
+      quit_ = helm_->quit_requested();
+      if (quit_ || (signal_stop_ && signal_stop_->load(std::memory_order_relaxed)))
+        stop_.store(true, std::memory_order_relaxed);
+      if (!pacer_) return;
+      SteerFrame f;
+      f.behind_s = pacer_->At(t, stop_);
+      f.wall_s = std::chrono::duration<double>(Clock::now() - start_).count();
+      f.t_s = t;
+      f.x_m = s[0], f.y_m = s[1], f.phi_rad = s[3], f.psi_rad = s[5];
+      f.u_m_s = s[6], f.v_m_s = s[7], f.r_rad_s = s[11];
+      f.order_rad = steering->last_order_rad();
+      f.rudder_rad = steering->sampled_rudder_rad();
+      f.mode = helm_->mode();
+      if (view_) frames_.Push(f);
+    };
+    return true;
+  }
+
+  void Finish(study::InstationaryRun* run) {
+    if (!helm_) return;
+    helm_ = nullptr;  // gone with the run's steering
+    rt::SimulationResult& result = run->result;
+    const bool signalled = signal_stop_ && signal_stop_->load();
+    if (result.status == rt::SimulationStatus::kInterrupted && quit_ && !signalled) {
+      // Quitting is the person's way to end the run: what was simulated is the whole run.
+      result.status = rt::SimulationStatus::kCompleted;
+      result.message.clear();
+      std::cerr << fmt::format("vsl: the helm ended the run at t = {:g} s\n", result.end_time);
+    }
+    if (replay_ && !replay_->finished())
+      std::cerr << "vsl: note: the run ended before the last recorded inputs of " << args_.replay << "\n";
+    if (!args_.record.empty()) {
+      std::string error;
+      if (!io::WriteFile(args_.record, man::FormatHelmRecord(record_), &error)) {
+        run->ok = false;
+        run->message = error;
+        return;
+      }
+      std::cerr << "wrote " << args_.record << " (" << record_.size() << " manual inputs)\n";
+    }
+  }
+
+  SteerArgs args_;
+  std::string title_;
+  bool view_ = false;
+  std::shared_ptr<man::HelmSource> source_;
+  std::shared_ptr<man::HelmQueue> queue_;
+  std::shared_ptr<man::HelmReplay> replay_;
+  std::unique_ptr<man::JoystickReader> joystick_;
+  std::atomic<bool> joystick_pilot_{false};
+  std::atomic<double> limit_deg_{0.0};
+  std::unique_ptr<Pacer> pacer_;
+  FrameChannel frames_;
+  ViewStats stats_;
+  Clock::time_point start_;
+  man::ManualHelm* helm_ = nullptr;  // owned by the run's steering, during the run
+  std::vector<man::DatedHelmInput> record_;
+  bool quit_ = false;
+  const std::atomic<bool>* signal_stop_ = nullptr;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace
+
+void AddSteerOptions(CLI::App* cmd, SteerArgs* args) {
+  cmd->add_option("--steer", args->steer,
+                  "steer by hand: keyboard (a live terminal view), joystick (/dev/input/js0) or joystick:PATH; "
+                  "the manual rudder order overrides the study's from the first touch");
+  cmd->add_option("--record", args->record, "write every manual input with the simulated time it took effect (CSV)");
+  cmd->add_option("--replay", args->replay,
+                  "replay the inputs of a --record file at full speed (no terminal): the same series, byte for byte");
+}
+
+std::unique_ptr<SteeredRun> SteeredRun::Open(const SteerArgs& args, std::string* error) {
+  auto run = std::make_unique<Steered>(args);
+  if (!run->Open(error)) return nullptr;
+  return run;
+}
+
+}  // namespace vsl::cli
