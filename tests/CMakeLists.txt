@@ -38,3 +38,10 @@ add_test(NAME outputs_tests COMMAND outputs_tests)
 
 # The front end under a mutation fuzzer.
 add_subdirectory(fuzz)
+
+# Steering by hand: a keyboard session under tmux, a joystick on a FIFO, replays byte for byte.
+add_executable(steer_tests steer_test.cc)
+target_link_libraries(steer_tests PRIVATE Catch2::Catch2WithMain)
+target_compile_definitions(steer_tests PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VSL_EXE="$<TARGET_FILE:vsl>")
+add_dependencies(steer_tests vsl)
+add_test(NAME steer_tests COMMAND steer_tests)

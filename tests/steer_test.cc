@@ -1,0 +1,268 @@
+// Steering by hand, end to end through the `vsl` executable: a keyboard session in the live
+// view under tmux (keys sent, the screen captured), a fake joystick on a FIFO written with
+// js_event records, the replay of a recording byte for byte, and the refusals (no terminal, a
+// malformed or out-of-order recording, a missing joystick).
+#include <fcntl.h>
+#include <linux/joystick.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kMariner = std::string(VSL_SOURCE_DIR) + "/models/mariner.vsl";
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Write(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+struct Scratch {
+  fs::path dir;
+  Scratch() {
+    static int counter = 0;
+    dir = fs::temp_directory_path() / ("vsl_steer_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string operator/(const std::string& name) const { return (dir / name).string(); }
+};
+
+struct Run {
+  int status = -1;
+  std::string err;
+};
+
+// `vsl args...` in a session of its own, so without a controlling terminal (as in CI), even
+// when the tests run in one.
+Run Vsl(const Scratch& s, const std::vector<std::string>& args) {
+  const std::string err = s / "stderr";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();
+    const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null = open("/dev/null", O_RDWR);
+    dup2(null, 0);
+    dup2(null, 1);
+    dup2(e, 2);
+    std::vector<char*> argv = {const_cast<char*>(VSL_EXE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(VSL_EXE, argv.data());
+    _exit(127);
+  }
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), Read(err)};
+}
+
+// A CSV as columns of numbers by name.
+std::map<std::string, std::vector<double>> Columns(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> columns;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string c;
+    for (size_t k = 0; k < names.size() && std::getline(row, c, ','); ++k)
+      columns[names[k]].push_back(c.empty() ? NAN : std::stod(c));
+  }
+  return columns;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+std::vector<std::string> Simulate(const std::string& csv, std::vector<std::string> more) {
+  std::vector<std::string> args = {"simulate", kMariner, "--study", "turn20_starboard", "-o", csv};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+TEST_CASE("a replay writes the series of the run it recorded, byte for byte", "[steer]") {
+  Scratch s;
+  REQUIRE(Vsl(s, Simulate(s / "plain.csv", {})).status == 0);
+  Write(s / "none.csv", "t_s,input,value_deg\n");
+  REQUIRE(Vsl(s, Simulate(s / "none_run.csv", {"--replay", s / "none.csv"})).status == 0);
+  CHECK(Read(s / "plain.csv") == Read(s / "none_run.csv"));  // an untouched helm changes nothing
+
+  Write(s / "in.csv", "t_s,input,value_deg\n10.2,nudge_deg,-5\n10.2,nudge_deg,-5\n100,centre,\n150,autopilot_on,\n"
+                      "250,autopilot_off,\n250,order_deg,-12.5\n400,quit,\n");
+  const Run first = Vsl(s, Simulate(s / "a.csv", {"--replay", s / "in.csv", "--record", s / "again.csv"}));
+  CHECK(first.status == 0);
+  CHECK(first.err.find("the helm ended the run at t = 400 s") != std::string::npos);
+  CHECK(Read(s / "again.csv") == Read(s / "in.csv"));
+  REQUIRE(Vsl(s, Simulate(s / "b.csv", {"--replay", s / "again.csv"})).status == 0);
+  CHECK(Read(s / "a.csv") == Read(s / "b.csv"));
+  auto c = Columns(Read(s / "a.csv"));
+  REQUIRE(c["t_s"].size() == 401);  // the quit, taken at the step that ends at 400 s, ends the run there
+  CHECK(c.count("partial") == 0);   // a quit is the end of the run, not an interruption
+  // The Mariner's servo (5 deg/s, T = 1 s) closes in on each order.
+  CHECK(c["rudder_deg"][10] == Approx(20.0).margin(0.01));
+  CHECK(c["rudder_deg"][30] == Approx(10.0).margin(1e-6));
+  CHECK(c["rudder_deg"][120] == Approx(0.0).margin(1e-6));
+  CHECK(c["rudder_deg"][300] == Approx(-12.5).margin(1e-6));
+}
+
+TEST_CASE("a malformed or out-of-order recording, or no terminal, is refused", "[steer]") {
+  Scratch s;
+  Write(s / "late.csv", "t_s,input,value_deg\n10,nudge_deg,1\n5,centre,\n");
+  Run r = Vsl(s, Simulate(s / "x.csv", {"--replay", s / "late.csv"}));
+  CHECK(r.status == 1);
+  CHECK(r.err.find(s / "late.csv" + ":3: the time 5 s is before the one on the line above (10 s)") != std::string::npos);
+  Write(s / "bad.csv", "t_s,input,value_deg\n10,wheel,1\n");
+  r = Vsl(s, Simulate(s / "x.csv", {"--replay", s / "bad.csv"}));
+  CHECK(r.status == 1);
+  CHECK(r.err.find(s / "bad.csv" + ":2: unknown input 'wheel'") != std::string::npos);
+  r = Vsl(s, Simulate(s / "x.csv", {"--steer", "keyboard"}));
+  CHECK(r.status == 1);
+  CHECK(r.err.find("--steer keyboard needs a terminal") != std::string::npos);
+  r = Vsl(s, Simulate(s / "x.csv", {"--steer", "joystick:" + s / "no_such_js"}));
+  CHECK(r.status == 1);
+  CHECK(r.err.find("cannot open the joystick '" + s / "no_such_js" + "': No such file or directory") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(s / "x.csv"));
+}
+
+js_event Event(std::uint8_t type, std::uint8_t number, std::int16_t value) {
+  js_event e{};
+  e.type = type;
+  e.number = number;
+  e.value = value;
+  return e;
+}
+
+TEST_CASE("a joystick on a FIFO steers, with its dead band and limit, and may be unplugged", "[steer]") {
+  Scratch s;
+  const std::string fifo = s / "js";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  std::thread stick([&] {
+    std::ofstream out(fifo, std::ios::binary);
+    auto send = [&](js_event e) {
+      out.write(reinterpret_cast<const char*>(&e), sizeof e);
+      out.flush();
+    };
+    send(Event(JS_EVENT_AXIS | JS_EVENT_INIT, 0, 0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    send(Event(JS_EVENT_AXIS, 0, -32767));  // full left: the rudder's limit to port
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    send(Event(JS_EVENT_AXIS, 0, 1000));  // near the centre: inside the dead band
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    send(Event(JS_EVENT_AXIS, 0, 16384));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  });  // closing the FIFO unplugs the stick
+  const Run r = Vsl(s, Simulate(s / "live.csv", {"--steer", "joystick:" + fifo, "--realtime", "25", "--set",
+                                                 "duration=150s", "--record", s / "rec.csv"}));
+  stick.join();
+  CHECK(r.status == 0);
+  CHECK(r.err.find("joystick '" + fifo + "' lost (end of file): the rudder holds its last order") != std::string::npos);
+  const auto lines = Lines(Read(s / "rec.csv"));
+  REQUIRE(lines.size() == 4);
+  const double half = (16384 / 32767.0 - 0.05) / 0.95;
+  auto value = [&](int k) { return std::stod(lines[k].substr(lines[k].rfind(',') + 1)); };
+  CHECK(lines[1].find(",order_deg,") != std::string::npos);
+  const double limit = -value(1);
+  CHECK(limit > 30.0);  // the study's rudder limit, whatever it is
+  CHECK(value(2) == 0.0);
+  CHECK(value(3) == Approx(half * limit));
+  // The rudder follows, and holds the last order after the unplugging.
+  auto c = Columns(Read(s / "live.csv"));
+  CHECK(*std::min_element(c["rudder_deg"].begin(), c["rudder_deg"].end()) == Approx(-limit));
+  CHECK(c["rudder_deg"].back() == Approx(half * limit));
+  REQUIRE(Vsl(s, Simulate(s / "replay.csv", {"--set", "duration=150s", "--replay", s / "rec.csv"})).status == 0);
+  CHECK(Read(s / "live.csv") == Read(s / "replay.csv"));
+}
+
+// tmux on a socket of its own, so that the test neither sees nor disturbs a user's sessions.
+struct Tmux {
+  std::string socket = "vsl_steer_test_" + std::to_string(getpid());
+  int operator()(const std::string& command) const {
+    return std::system(("tmux -L " + socket + " " + command).c_str());
+  }
+  ~Tmux() { (*this)("kill-server 2>/dev/null"); }
+};
+
+std::string Capture(const Tmux& tmux, const Scratch& s, const std::string& name) {
+  tmux("capture-pane -t steer -p > " + s / name);
+  return Read(s / name);
+}
+
+double HeadingOnScreen(const std::string& screen) {
+  const auto at = screen.find("heading psi");
+  if (at == std::string::npos) return NAN;
+  return std::stod(screen.substr(at + 11, 10));
+}
+
+TEST_CASE("a keyboard session under tmux: ten presses of the right arrow turn the Mariner to starboard", "[steer]") {
+  if (std::system("tmux -V > /dev/null 2>&1") != 0) {
+    WARN("tmux is not installed (scripts/install-deps.sh installs it): the keyboard session is not tested");
+    return;
+  }
+  Scratch s;
+  Tmux tmux;
+  const std::string command = std::string(VSL_EXE) + " simulate " + kMariner +
+                              " --study turn20_starboard --realtime 8 --steer keyboard --record " + s / "keys.csv" +
+                              " -o " + s / "live.csv" + " 2> " + s / "stderr" + "; echo $? > " + s / "status";
+  REQUIRE(tmux("new-session -d -s steer -x 120 -y 36 \"" + command + "\"") == 0);
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  for (int k = 0; k < 10; ++k) {
+    tmux("send-keys -t steer Right");
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::string before = Capture(tmux, s, "pane1.txt");
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::string after = Capture(tmux, s, "pane2.txt");
+  tmux("send-keys -t steer q");
+  for (int k = 0; k < 100 && !fs::exists(s / "status"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(fs::exists(s / "status"));
+  INFO(Read(s / "stderr"));
+  INFO(before);
+  // Exit 1 only because a turning circle quit before 90 deg cannot be measured.
+  CHECK(before.find("helm: MANUAL") != std::string::npos);
+  CHECK(before.find("rudder ordered  30.0 deg stb") != std::string::npos);
+  const double psi1 = HeadingOnScreen(before), psi2 = HeadingOnScreen(after);
+  CHECK(psi2 < psi1);  // the heading changes, to starboard (psi decreasing)
+  const auto keys = Lines(Read(s / "keys.csv"));
+  REQUIRE(keys.size() == 12);  // the header, ten presses, the quit
+  for (int k = 1; k <= 10; ++k) CHECK(keys[k].find(",nudge_deg,1") != std::string::npos);
+  CHECK(keys[11].find(",quit,") != std::string::npos);
+  auto c = Columns(Read(s / "live.csv"));
+  REQUIRE(c["rudder_deg"].size() > 10);
+  CHECK(c["rudder_deg"].back() == Approx(30.0));  // 20 deg of the study's order and ten 1 deg steps
+  CHECK(c["psi_deg"].back() < -20.0);
+  CHECK(Read(s / "stderr").find("the helm ended the run") != std::string::npos);
+  // The replay, at full speed and without a terminal.
+  REQUIRE(Vsl(s, Simulate(s / "replay.csv", {"--replay", s / "keys.csv"})).status == 0);
+  CHECK(Read(s / "live.csv") == Read(s / "replay.csv"));
+}
+
+}  // namespace
