@@ -48,12 +48,14 @@ class Pacer {
  public:
   explicit Pacer(double scale) : scale_(scale) {}
 
-  // How far behind the wall clock the run is at t, s (0 when on time). `abort` ends a wait.
-  double At(double t, const std::atomic<bool>& abort) {
+  // How far behind the wall clock the run is at t, s (0 when on time). Either flag (the helm's
+  // quit, a signal) ends a wait, a paused one too.
+  double At(double t, const std::atomic<bool>& quit, const std::atomic<bool>* signal) {
     std::unique_lock<std::mutex> lock(mutex_);
     if (!anchored_) Anchor(t);
     double behind = 0;
-    while (!released_ && !abort.load(std::memory_order_relaxed)) {
+    while (!released_ && !quit.load(std::memory_order_relaxed) &&
+           !(signal && signal->load(std::memory_order_relaxed))) {
       const auto now = Clock::now();
       // Short waits: a pause, a new scale or a quit is seen within 0.1 s.
       if (paused_) {
@@ -182,6 +184,8 @@ class Steered : public SteeredRun, public SteerControls {
     // A replay runs at full speed; a live run at the study's or --realtime's scale, else 1.
     const bool live = !args_.steer.empty();
     if (live) pacer_ = std::make_unique<Pacer>(plan.realtime > 0 ? plan.realtime : 1.0);
+    // The joystick's deflections become orders from now on (the run's rudder limit is the plan's).
+    limit_deg_.store(man::RadToDeg(plan.rudder_limit));
     plan.realtime = 0;
     title_ = "VSL  " + v.desc->name + ": steering by hand (" + args_.steer + ")";
     study::InstationaryRun run;
@@ -235,7 +239,6 @@ class Steered : public SteeredRun, public SteerControls {
     }
     man::ManualHelm::Options ho;
     ho.rudder_limit_rad = steering->rudder().options().angle_limit_rad;
-    limit_deg_.store(man::RadToDeg(ho.rudder_limit_rad));
     steering->WrapOrder([&](std::unique_ptr<man::RudderOrder> study_order) {
       auto helm = std::make_unique<man::ManualHelm>(std::move(study_order), ho, source_);
       helm_ = helm.get();
@@ -257,7 +260,7 @@ class Steered : public SteeredRun, public SteerControls {
         stop_.store(true, std::memory_order_relaxed);
       if (!pacer_) return;
       SteerFrame f;
-      f.behind_s = pacer_->At(t, stop_);
+      f.behind_s = pacer_->At(t, stop_, signal_stop_);
       f.wall_s = std::chrono::duration<double>(Clock::now() - start_).count();
       f.t_s = t;
       f.x_m = s[0], f.y_m = s[1], f.phi_rad = s[3], f.psi_rad = s[5];

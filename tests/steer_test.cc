@@ -221,6 +221,11 @@ double HeadingOnScreen(const std::string& screen) {
   return std::stod(screen.substr(at + 11, 10));
 }
 
+double SimulatedTimeOnScreen(const std::string& screen) {
+  const auto at = screen.find("\nt ");
+  return at == std::string::npos ? NAN : std::stod(screen.substr(at + 2, 10));
+}
+
 TEST_CASE("a keyboard session under tmux: ten presses of the right arrow turn the Mariner to starboard", "[steer]") {
   if (std::system("tmux -V > /dev/null 2>&1") != 0) {
     WARN("tmux is not installed (scripts/install-deps.sh installs it): the keyboard session is not tested");
@@ -232,7 +237,10 @@ TEST_CASE("a keyboard session under tmux: ten presses of the right arrow turn th
                               " --study turn20_starboard --realtime 8 --steer keyboard --record " + s / "keys.csv" +
                               " -o " + s / "live.csv" + " 2> " + s / "stderr" + "; echo $? > " + s / "status";
   REQUIRE(tmux("new-session -d -s steer -x 120 -y 36 \"" + command + "\"") == 0);
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  // The keys go in once the view shows the run (compiling the model takes a moment).
+  for (int k = 0; k < 300 && std::isnan(HeadingOnScreen(Capture(tmux, s, "pane0.txt"))); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE_FALSE(std::isnan(HeadingOnScreen(Capture(tmux, s, "pane0.txt"))));
   for (int k = 0; k < 10; ++k) {
     tmux("send-keys -t steer Right");
     std::this_thread::sleep_for(std::chrono::milliseconds(150));
@@ -241,6 +249,19 @@ TEST_CASE("a keyboard session under tmux: ten presses of the right arrow turn th
   const std::string before = Capture(tmux, s, "pane1.txt");
   std::this_thread::sleep_for(std::chrono::seconds(2));
   const std::string after = Capture(tmux, s, "pane2.txt");
+  // The time scale and the pause change the pacing only (the replay below shows it).
+  tmux("send-keys -t steer +");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  CHECK(Capture(tmux, s, "pane3.txt").find("(asked 16x)") != std::string::npos);
+  tmux("send-keys -t steer p");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string paused = Capture(tmux, s, "pane4.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const std::string still = Capture(tmux, s, "pane5.txt");
+  CHECK(paused.find("[PAUSED]") != std::string::npos);
+  CHECK(SimulatedTimeOnScreen(paused) == SimulatedTimeOnScreen(still));
+  tmux("send-keys -t steer p");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   tmux("send-keys -t steer q");
   for (int k = 0; k < 100 && !fs::exists(s / "status"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(fs::exists(s / "status"));
