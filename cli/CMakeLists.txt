@@ -4,7 +4,7 @@ add_library(vsl_cli STATIC common.cc interruption.cc)
 target_compile_definitions(vsl_cli PUBLIC VSL_STDLIB_DIR="${VSL_STDLIB_DIR}")
 target_link_libraries(vsl_cli PUBLIC vsl_study)
 
-add_executable(vsl vsl_main.cc check_command.cc eval_command.cc solve_command.cc simulate_command.cc
+add_executable(vsl vsl_main.cc cache_command.cc check_command.cc eval_command.cc solve_command.cc simulate_command.cc
   hydrostatics_command.cc steer.cc steer_view.cc)
 # ncurses draws the live view of `--steer keyboard` (cli/steer_view.h says why this library).
 set(CURSES_NEED_NCURSES TRUE)
