@@ -3,9 +3,9 @@
 // of the manoeuvre.
 #pragma once
 
-#include <functional>
 #include <optional>
 #include <string>
+#include <functional>
 #include <vector>
 
 #include "runtime/core/integrator.h"
