@@ -1,5 +1,6 @@
 #include "compiler/vessel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "compiler/graph.h"
@@ -22,7 +23,8 @@ int VesselFunctions::FindParam(const std::string& name) const {
   return -1;
 }
 
-bool VesselFunctions::JacobianIsConstantIn(const std::vector<std::string>& input_names) const {
+bool VesselFunctions::JacobianIsConstantIn(const std::vector<std::string>& input_names,
+                                           const std::vector<int>& moving_params) const {
   const int cols = jacobian_cols();
   std::vector<int> roots;
   for (const auto& name : input_names) {
@@ -30,8 +32,12 @@ bool VesselFunctions::JacobianIsConstantIn(const std::vector<std::string>& input
     if (slot < 0) continue;
     for (int row = 0; row < 6; ++row) roots.push_back(jacobian[row * cols + slot]);
   }
-  for (int id : graph->Cone(roots))
-    if (graph->node(id).op == Op::kInput || graph->node(id).op == Op::kExtern) return false;
+  for (int id : graph->Cone(roots)) {
+    const Node& n = graph->node(id);
+    if (n.op == Op::kInput || n.op == Op::kExtern) return false;
+    if (n.op == Op::kParam && std::find(moving_params.begin(), moving_params.end(), n.index) != moving_params.end())
+      return false;
+  }
   return true;
 }
 

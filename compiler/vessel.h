@@ -33,8 +33,10 @@ struct VesselFunctions {
   int FindParam(const std::string& name) const;
   // True when the Jacobian columns of these inputs (those of them the vessel has) read no
   // input and call no runtime function: the same at every evaluation of a run. The runtime
-  // asks it of the accelerations, to take a constant added-mass matrix once.
-  bool JacobianIsConstantIn(const std::vector<std::string>& input_names) const;
+  // asks it of the accelerations, to take a constant added-mass matrix once. `moving_params`:
+  // parameter slots that change during a run (a study's parameter laws), which count as inputs.
+  bool JacobianIsConstantIn(const std::vector<std::string>& input_names,
+                            const std::vector<int>& moving_params = {}) const;
 
   // Whether a value (SI) may be given to a parameter or an input: a finite number within the
   // range its declaration gives (`within 0 m .. 100 m`). False with the sentence that says so,

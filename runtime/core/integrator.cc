@@ -60,6 +60,7 @@ SimulationSample MakeSample(double t, const double* y, const MotionEquations& eq
   for (int k = 0; k < 12; ++k) s.state[k] = y[k];
   for (int k = 0; k < 6; ++k) s.state[12 + k] = eq.accelerations()(k);
   s.inputs = eq.inputs();
+  if (eq.has_parameter_law()) s.params = eq.params();
   return s;
 }
 

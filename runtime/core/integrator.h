@@ -89,6 +89,7 @@ struct SimulationSample {
   // Eq. (1): x_E y_E z phi theta psi, u v w p q r, udot vdot wdot pdot qdot rdot.
   std::array<double, 18> state{};
   std::vector<double> inputs;  // the model's full input vector at t (control law applied)
+  std::vector<double> params;  // the parameters at t, when a parameter law moves them; else empty
 };
 
 struct SimulationResult {

@@ -212,6 +212,7 @@ inline void MotionEquations::PrepareInputs(double t) {
   for (const auto& [slot, k] : state_slots_) inputs_[slot] = state18_[k];
   for (int slot : acceleration_slots_) inputs_[slot] = 0.0;
   if (slots_.time >= 0) inputs_[slots_.time] = t;
+  if (problem_.parameter_law) problem_.parameter_law(t, state18_, inputs_.data(), params_.data());
 }
 
 bool MotionEquations::ComputeAddedMass(double t, std::string* error) {

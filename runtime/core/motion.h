@@ -64,6 +64,13 @@ bool ParseDofMask(std::string_view list, DofMask* mask, std::string* error);
 // persists between calls: a law may write only what it changes.
 using ControlLaw = std::function<void(double t, const double* state18, double* inputs)>;
 
+// Like a ControlLaw, for the model's parameters: called before every force evaluation, after
+// the control law, with the inputs as the model will see them (the state in its slots) and the
+// parameter vector, which it may change (a crew that crosses the boat, sails trimmed during a
+// tack: parameters that the VPP trims and a manoeuvre moves in time). The vector persists
+// between calls. When set, every sample records the parameters as well.
+using ParameterLaw = std::function<void(double t, const double* state18, const double* inputs, double* params)>;
+
 // Called at the start of a run and after every accepted step, with the time and the 18-state
 // at the end of the step (the accelerations of the latest evaluation). A sampled controller
 // (a manoeuvre's rudder orders, an autopilot) decides here and holds its decision until the
@@ -85,6 +92,7 @@ struct MotionProblem {
   std::array<double, 12> initial_state{};
   DofMask free_dofs = kAllDofs;
   ControlLaw control_law;             // optional
+  ParameterLaw parameter_law;         // optional
   SampledControl sampled_control;     // optional
   AddedMassUpdate added_mass_update = AddedMassUpdate::kEveryEvaluation;
   bool rigid_body_centripetal = true;  // include f_cp (switch off only for tests/comparisons)
@@ -131,6 +139,8 @@ class MotionEquations {
   // Of the last Evaluate: the inputs given to the model (control law applied) and the
   // accelerations nu'.
   const std::vector<double>& inputs() const { return inputs_; }
+  const std::vector<double>& params() const { return params_; }
+  bool has_parameter_law() const { return static_cast<bool>(problem_.parameter_law); }
   Eigen::Map<const Vector6d> accelerations() const {
     return Eigen::Map<const Vector6d>(state18_ + 12);
   }
