@@ -7,7 +7,7 @@ namespace vsl::study {
 
 bool SolveApproach(const InstationaryPlan& plan, const LoadedVessel& v, const Program& program, Diagnostics& d,
                    std::vector<double>* inputs, std::vector<double>* params, std::array<double, 12>* initial,
-                   std::string* note, std::string* error) {
+                   std::string* note, std::string* error, std::vector<TrimVariable>* trims) {
   const StudyDesc* ad = program.FindStudy(plan.approach);
   if (!ad || StudyMode(*ad) != "stationary") {
     *error = "approach '" + plan.approach + "' is not a stationary study of this file";
@@ -19,6 +19,7 @@ bool SolveApproach(const InstationaryPlan& plan, const LoadedVessel& v, const Pr
     return false;
   }
   sp.sweeps.clear();
+  if (trims) *trims = sp.trims;
   // The approach is solved at this study's speed and settings.
   for (const auto& s : plan.sets) sp.sets.push_back(s);
   const auto& names = base::StateInputNames();

@@ -1,5 +1,6 @@
 #include "study/instationary_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <variant>
@@ -14,6 +15,7 @@
 #include "runtime/manoeuvre/zigzag_metrics.h"
 #include "study/approach.h"
 #include "study/playback.h"
+#include "study/tack_schedule.h"
 
 namespace vsl::study {
 
@@ -23,33 +25,49 @@ namespace man = rt::manoeuvre;
 using base::kRadToDeg;
 
 // The runtime's order of type Order for the study's options, starting from the approach rudder.
+// What the run adds to the study's options of an order: the approach rudder; for a tack, the
+// start heading (its course is the heading change from it) and the handover.
+struct OrderStart {
+  double limit, rudder, heading, handover;
+};
+
 template <class Order>
-std::unique_ptr<man::RudderOrder> Make(typename Order::Options options, double limit, double approach_rudder,
-                                       std::string* error) {
-  if constexpr (std::is_same_v<Order, man::Autopilot>) options.initial_rudder_rad = approach_rudder;
-  else options.approach_rudder_rad = approach_rudder;
+std::unique_ptr<man::RudderOrder> Make(typename Order::Options options, const OrderStart& start, std::string* error) {
+  const double limit = start.limit, approach_rudder = start.rudder;
+  if constexpr (std::is_same_v<Order, man::Autopilot>) {
+    options.initial_rudder_rad = approach_rudder;
+  } else {
+    options.approach_rudder_rad = approach_rudder;
+  }
+  if constexpr (std::is_same_v<Order, man::Tack>) {
+    options.target_course_rad += start.heading;
+    options.handover_before_rad = start.handover;
+    // The new tack's weather helm, if the yacht is symmetric: the autopilot starts from it.
+    options.autopilot.initial_rudder_rad = std::clamp(-approach_rudder, -limit, limit);
+  }
   return Order::Create(options, limit, error);
 }
 
-std::unique_ptr<man::RudderOrder> MakeOrder(const RudderOrderSpec& spec, double limit, double approach_rudder,
+std::unique_ptr<man::RudderOrder> MakeOrder(const RudderOrderSpec& spec, const OrderStart& start,
                                             std::string* error) {
   struct Maker {
-    double limit, approach_rudder;
+    const OrderStart& start;
     std::string* error;
-    auto operator()(const FixedOrder& o) { return Make<man::FixedRudder>(o, limit, approach_rudder, error); }
-    auto operator()(const TurningCircleOrder& o) { return Make<man::TurningCircle>(o, limit, approach_rudder, error); }
-    auto operator()(const ZigZagOrder& o) { return Make<man::ZigZag>(o, limit, approach_rudder, error); }
-    auto operator()(const PullOutOrder& o) { return Make<man::PullOut>(o, limit, approach_rudder, error); }
-    auto operator()(const AutopilotOrder& o) { return Make<man::Autopilot>(o, limit, approach_rudder, error); }
+    auto operator()(const FixedOrder& o) { return Make<man::FixedRudder>(o, start, error); }
+    auto operator()(const TurningCircleOrder& o) { return Make<man::TurningCircle>(o, start, error); }
+    auto operator()(const ZigZagOrder& o) { return Make<man::ZigZag>(o, start, error); }
+    auto operator()(const PullOutOrder& o) { return Make<man::PullOut>(o, start, error); }
+    auto operator()(const AutopilotOrder& o) { return Make<man::Autopilot>(o, start, error); }
+    auto operator()(const TackOrder& o) { return Make<man::Tack>(o, start, error); }
   };
-  return std::visit(Maker{limit, approach_rudder, error}, spec);
+  return std::visit(Maker{start, error}, spec);
 }
 
 }  // namespace
 
 bool CheckRudderOrder(const InstationaryPlan& plan, std::string* error) {
   if (!plan.rudder_order) return true;
-  auto order = MakeOrder(*plan.rudder_order, plan.rudder_limit, 0.0, error);
+  auto order = MakeOrder(*plan.rudder_order, {plan.rudder_limit, 0.0, 0.0, plan.tack_handover}, error);
   if (!order) return false;
   man::Rudder::Options ro;
   ro.angle_limit_rad = plan.rudder_limit;
@@ -58,8 +76,8 @@ bool CheckRudderOrder(const InstationaryPlan& plan, std::string* error) {
   return man::Steering::Create(std::move(order), ro, error) != nullptr;
 }
 
-bool AddedMassIsConstant(const VesselFunctions& f) {
-  return f.JacobianIsConstantIn({"udot", "vdot", "wdot", "pdot", "qdot", "rdot"});
+bool AddedMassIsConstant(const VesselFunctions& f, const std::vector<int>& moving_params) {
+  return f.JacobianIsConstantIn({"udot", "vdot", "wdot", "pdot", "qdot", "rdot"}, moving_params);
 }
 
 InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVessel& v, const Program& program,
@@ -79,15 +97,40 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     return run;
   }
   // The approach: a stationary study whose equilibrium starts this run.
+  std::vector<TrimVariable> approach_trims;
   if (!plan.approach.empty() && !SolveApproach(plan, v, program, d, &inputs, &params, &plan.initial,
-                                               &run.approach_note, &run.message))
+                                               &run.approach_note, &run.message, &approach_trims))
     return run;
+  // The wind fixed in the earth frame blows from where it did at the start.
+  const int twa_slot = f.FindInput("twa");
+  if (plan.true_wind == "earth" && twa_slot >= 0)
+    run.wind_from_rad = man::WrapToPi(plan.initial[5] + inputs[twa_slot]);
+  // A tack's crew and sails, from head to wind on (tack_schedule.h).
+  TackSchedule::Options so;
+  so.wind_from_rad = run.wind_from_rad;
+  so.twa0_rad = twa_slot >= 0 ? inputs[twa_slot] : 0.0;
+  so.crew_time_s = plan.crew_time;
+  so.trim_time_s = plan.trim_time;
+  if (!plan.crew.empty()) {
+    so.crew_slot = f.FindParam(plan.crew + ".y");
+    so.crew_y0_m = params[so.crew_slot];
+  }
+  if (plan.sail_trim == "trimmed")
+    for (const TrimVariable& tv : approach_trims)
+      if (!tv.is_input && tv.slot != so.crew_slot) so.sails.push_back({tv.slot, tv.start, params[tv.slot]});
+  TackSchedule schedule(so);
+  std::vector<int> moving_params;
+  if (so.crew_slot >= 0) moving_params.push_back(so.crew_slot);
+  for (const auto& sail : so.sails) moving_params.push_back(sail.slot);
+  for (const auto& law : plan.laws)
+    if (law.is_param) moving_params.push_back(law.slot);
+
   rt::MotionProblem mp;
   mp.model = &model;
   mp.mass = v.mass;
   // Added mass that depends on no input (constant coefficients, as most manoeuvring models
   // have) is taken from the Jacobian once instead of at every evaluation.
-  if (AddedMassIsConstant(f)) mp.added_mass_update = rt::AddedMassUpdate::kOnce;
+  if (AddedMassIsConstant(f, moving_params)) mp.added_mass_update = rt::AddedMassUpdate::kOnce;
   mp.inputs = inputs;
   mp.params = params;
   mp.initial_state = plan.initial;
@@ -102,7 +145,8 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     ro.rate_limit_rad_s = plan.rudder_rate;
     ro.time_constant_s = plan.rudder_time_constant;
     std::string error;
-    auto order = MakeOrder(*plan.rudder_order, plan.rudder_limit, approach_rudder, &error);
+    auto order = MakeOrder(*plan.rudder_order, {plan.rudder_limit, approach_rudder, plan.initial[5], plan.tack_handover},
+                           &error);
     if (order) steering = man::Steering::Create(std::move(order), ro, &error);
     if (!steering) {
       run.message = error;
@@ -119,28 +163,45 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     }
     laws.push_back(std::make_unique<Interpreter>(*law.graph, std::vector<int>{law.root}, std::vector<ExternBinding>{}));
   }
+  const bool input_laws = std::any_of(plan.laws.begin(), plan.laws.end(), [](auto& l) { return !l.is_param; });
+  const bool param_laws = std::any_of(plan.laws.begin(), plan.laws.end(), [](auto& l) { return l.is_param; });
   std::vector<double> law_inputs(f.inputs.size() + 1);
   std::vector<std::pair<int, int>> state_slots;
   for (int k = 0; k < base::kStateSize; ++k)
     if (int slot = f.FindInput(base::StateInputNames()[k]); slot >= 0) state_slots.emplace_back(slot, k);
+  // The laws of one kind (inputs or parameters) into `out`, reading the inputs `in` and t.
+  auto run_laws = [&](bool on_params, double t, const double* s, const double* in, double* out) {
+    std::copy(in, in + f.inputs.size(), law_inputs.begin());
+    for (auto [slot, k] : state_slots) law_inputs[slot] = s[k];
+    law_inputs.back() = t;
+    for (size_t i = 0; i < laws.size(); ++i)
+      if (plan.laws[i].is_param == on_params) laws[i]->Run(law_inputs.data(), nullptr, &out[plan.laws[i].slot]);
+  };
   Playback playback(plan.realtime);
   // The rudder order is decided once per accepted step and held (Steering::Sample); the
-  // rudder follows it at every evaluation.
+  // rudder follows it at every evaluation. So is head to wind.
   mp.sampled_control = [&](double t, const double* s) {
     if (steering) steering->Sample(t, s[5], s[11]);
+    schedule.Sample(t, s[5]);
     playback.At(t, s);
   };
-  if (laws.empty() && steering) {
+  const bool earth_wind = std::isfinite(run.wind_from_rad);
+  if (!input_laws && !earth_wind && steering) {
     // The usual manoeuvre: only the rudder, in a closure of its own (it runs at every stage).
     man::Steering* gear = steering.get();
     mp.control_law = [gear, rudder_slot](double t, const double*, double* in) { in[rudder_slot] = gear->Held(t); };
-  } else if (!laws.empty()) {
-    mp.control_law = [&](double t, const double* s, double* in) {
+  } else if (input_laws || earth_wind) {
+    const double wind_from = run.wind_from_rad;
+    mp.control_law = [&, wind_from, earth_wind](double t, const double* s, double* in) {
       if (steering) in[rudder_slot] = steering->Held(t);
-      std::copy(in, in + f.inputs.size(), law_inputs.begin());
-      for (auto [slot, k] : state_slots) law_inputs[slot] = s[k];
-      law_inputs.back() = t;
-      for (size_t i = 0; i < laws.size(); ++i) laws[i]->Run(law_inputs.data(), nullptr, &in[plan.laws[i].slot]);
+      if (earth_wind) in[twa_slot] = man::WrapToPi(wind_from - s[5]);
+      if (input_laws) run_laws(false, t, s, in, in);
+    };
+  }
+  if (param_laws || schedule.active()) {
+    mp.parameter_law = [&](double t, const double* s, const double* in, double* p) {
+      schedule.Apply(t, p);
+      if (param_laws) run_laws(true, t, s, in, p);
     };
   }
   rt::SimulationOptions simulation = plan.simulation;
@@ -153,6 +214,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     simulation.max_step = man::DegToRad(1.0) / plan.rudder_rate;
   run.result = rt::Simulate(mp, simulation);
   run.params = mp.params;
+  run.head_to_wind_s = schedule.head_to_wind_s();
   if (run.result.status == rt::SimulationStatus::kInvalidInput) {
     run.message = run.result.message;
     return run;
@@ -191,8 +253,10 @@ void AddModuleColumns(const InstationaryRun& run, const LoadedVessel& v, base::T
     // here the sample's accelerations go in, so that each module's force is what it exerts.
     inputs = s.inputs;
     for (auto [slot, k] : acceleration_slots) inputs[slot] = s.state[k];
-    v.model->PerInstance(inputs.data(), run.params.data(), forces.data());
-    v.compiled->Reports(inputs.data(), run.params.data(), reports.data());
+    // A parameter law (a crew crossing) moved the parameters: the sample has its own.
+    const double* params = s.params.empty() ? run.params.data() : s.params.data();
+    v.model->PerInstance(inputs.data(), params, forces.data());
+    v.compiled->Reports(inputs.data(), params, reports.data());
     auto& row = table->rows[i];
     row.insert(row.end(), forces.begin(), forces.end());
     row.insert(row.end(), reports.begin(), reports.end());

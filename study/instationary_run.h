@@ -3,6 +3,7 @@
 // of the manoeuvre.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,11 +23,16 @@ struct InstationaryRun {
   rt::SimulationResult result;
   std::vector<double> params;  // the parameters the run was integrated with (SI)
   std::vector<rt::manoeuvre::Sample> samples;  // the track, for metrics and plots
+  // A true wind fixed in the earth frame (`true_wind = earth`): the direction it blows from,
+  // counter-clockwise from x_E; NaN when the wind turns with the bow.
+  double wind_from_rad = std::numeric_limits<double>::quiet_NaN();
+  std::optional<double> head_to_wind_s;  // a tack's schedule: when the bow crossed the true wind
 };
 
 // True when the derivatives of the force with respect to the accelerations read no input:
 // the added-mass matrix is then the same all run long.
-bool AddedMassIsConstant(const VesselFunctions& f);
+// `moving_params`: the parameter slots the study's laws move.
+bool AddedMassIsConstant(const VesselFunctions& f, const std::vector<int>& moving_params = {});
 
 // Whether the plan's rudder order can be made (its arguments, limits and rates), as a run makes it.
 bool CheckRudderOrder(const InstationaryPlan& plan, std::string* error);

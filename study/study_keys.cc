@@ -198,7 +198,9 @@ StudySchema<InstationaryPlan> MakeInstationarySchema() {
   order.spec.name = "rudder_order";
   order.spec.type = KeyType::kRudderOrder;
   order.spec.help = "the manoeuvre: `turning_circle(35 deg, starboard)`, `zigzag(20 deg, 20 deg, starboard)`, "
-                    "`fixed(5 deg)`, `pull_out(20 deg, starboard, 600 s)`, `autopilot(course, kp, ki, kd)`";
+                    "`fixed(5 deg)`, `pull_out(20 deg, starboard, 600 s)`, `autopilot(course, kp, ki, kd)`, "
+                    "`tack(25 deg, 76 deg, port, kp, ki, kd)` (rudder hard over at the gear's rate until the heading "
+                    "has changed so much towards the side, then the autopilot on the new course)";
   order.store = [](const KeyValue& v, P* p) { p->rudder_order = v.order; };
   order.show = [](const P& p) { return std::string(p.rudder_order ? "(an order)" : "none"); };
   s.keys.push_back(order);
@@ -217,6 +219,8 @@ StudySchema<InstationaryPlan> MakeInstationarySchema() {
     k->spec.help += gear;
     s.keys.push_back(*k);
   }
+  s.keys.push_back(Quantity<P>("tack_handover", kOne, "deg", [](P& p) -> double& { return p.tack_handover; },
+                               "a tack's autopilot takes over this far short of the new course (0: on reaching it)"));
   s.keys.push_back(Name<P>("approach", "a stationary study of this file",
                            [](P& p) -> std::string& { return p.approach; },
                            "a stationary study solved first; its equilibrium is the initial state and controls"));
@@ -225,6 +229,25 @@ StudySchema<InstationaryPlan> MakeInstationarySchema() {
                                      "second (0: as fast as possible)");
   realtime.spec.lower = LowerBound{0, false};
   s.keys.push_back(realtime);
+  s.keys.push_back(Choice<P>("true_wind", {"bow", "earth"}, [](P& p) -> std::string& { return p.true_wind; },
+                             "`bow`: twa is what the study sets, turning with the boat; `earth`: the true wind keeps "
+                             "the direction it has at the start (heading + twa), so twa = that direction - psi"));
+  s.keys.push_back(Name<P>("crew", "a module instance with an athwartship position y (stdlib/yacht/crew.vsl Crew)",
+                           [](P& p) -> std::string& { return p.crew; },
+                           "a tack's crew crossing: the instance's `y` goes from its start value to the mirror over "
+                           "`crew_time`, from head to wind on (needs `true_wind = earth`)"));
+  StudyKey<P> crew_time = Quantity<P>("crew_time", kTime, "s", [](P& p) -> double& { return p.crew_time; },
+                                      "how long the crew takes from rail to rail (a smooth step)");
+  crew_time.spec.lower = LowerBound{0, true};
+  s.keys.push_back(crew_time);
+  s.keys.push_back(Choice<P>("sail_trim", {"held", "trimmed"}, [](P& p) -> std::string& { return p.sail_trim; },
+                             "the sails in a tack: `held` at the approach's trim, or `trimmed`: at head to wind the "
+                             "approach's trimmed sail parameters restart from its `from` values and return linearly "
+                             "to its optimum over `trim_time`"));
+  StudyKey<P> trim_time = Quantity<P>("trim_time", kTime, "s", [](P& p) -> double& { return p.trim_time; },
+                                      "the crew's time to trim the sails after a tack (`sail_trim = trimmed`)");
+  trim_time.spec.lower = LowerBound{0, true};
+  s.keys.push_back(trim_time);
   return s;
 }
 
@@ -261,15 +284,17 @@ std::string Table(const StudySchema<Plan>& s) {
 // rudder_order = kind(numbers and a side): the numbers in the order written, SI; a side is
 // port or starboard (default starboard). Too few numbers leave the order out, with its form.
 bool ReadRudderOrder(const StaticValue& val, RudderOrderSpec* out, const KeyError& error) {
-  static const std::set<std::string> kinds = {"fixed", "turning_circle", "zigzag", "pull_out", "autopilot"};
+  static const std::set<std::string> kinds = {"fixed", "turning_circle", "zigzag", "pull_out", "autopilot", "tack"};
   if (val.kind != StaticValue::kCall || !kinds.count(val.text)) {
     error(val.range, "rudder_order is one of fixed(angle), turning_circle(angle, side), "
-                     "zigzag(rudder, heading, side), pull_out(angle, side, time), autopilot(course, kp, ki, kd)");
+                     "zigzag(rudder, heading, side), pull_out(angle, side, time), autopilot(course, kp, ki, kd), "
+                     "tack(rudder, heading change, side, kp, ki, kd)");
     return false;
   }
   bool ok = true;
   std::vector<double> n;
   man::Side side = man::Side::kStarboard;
+  bool has_side = false;
   for (const auto& a : val.args) {
     if (a.kind == StaticValue::kSymbol) {
       if (a.text != "port" && a.text != "starboard") {
@@ -278,6 +303,7 @@ bool ReadRudderOrder(const StaticValue& val, RudderOrderSpec* out, const KeyErro
         continue;
       }
       side = a.text == "port" ? man::Side::kPort : man::Side::kStarboard;
+      has_side = true;
     } else if (a.kind == StaticValue::kNumber) {
       n.push_back(a.number);
     } else {
@@ -315,13 +341,34 @@ bool ReadRudderOrder(const StaticValue& val, RudderOrderSpec* out, const KeyErro
     o.rudder_angle_rad = n[0];
     if (n.size() > 1) o.pullout_time_s = n[1];
     *out = o;
-  } else {
+  } else if (val.text == "autopilot") {
     if (!need(2, "autopilot(course, kp[, ki[, kd]])")) return false;
     AutopilotOrder o;
     o.course_rad = n[0];
     o.kp = n[1];
     if (n.size() > 2) o.ki = n[2];
     if (n.size() > 3) o.kd = n[3];
+    *out = o;
+  } else {
+    // A tack goes through the wind, the long way round if need be: its side is the way the
+    // bow swings, never guessed.
+    const char* form = "tack(rudder angle, heading change, side[, kp[, ki[, kd]]]) with the side the bow turns to";
+    if (!need(2, form)) return false;
+    if (!has_side) {
+      error(val.range, std::string("rudder_order = ") + form);
+      return false;
+    }
+    if (!(n[1] > 0)) {
+      error(val.range, "the heading change of a tack is a positive angle (its direction is the side)");
+      return false;
+    }
+    TackOrder o;
+    o.rudder_angle_rad = n[0];
+    o.turn_to = side;
+    o.target_course_rad = man::TurnSign(side) * n[1];  // relative; the run adds the start heading
+    if (n.size() > 2) o.autopilot.kp = n[2];
+    if (n.size() > 3) o.autopilot.ki = n[3];
+    if (n.size() > 4) o.autopilot.kd = n[4];
     *out = o;
   }
   return ok;

@@ -23,7 +23,7 @@ enum class KeyType {
   kChoice,       // one of `choices`
   kName,         // a name of something else (a control input, a study)
   kDofList,      // surge, sway, heave, roll, pitch, yaw: a list
-  kRudderOrder,  // fixed(...), turning_circle(...), zigzag(...), pull_out(...), autopilot(...)
+  kRudderOrder,  // fixed(...), turning_circle(...), zigzag(...), pull_out(...), autopilot(...), tack(...)
 };
 
 // The least value of a quantity; `open`: the value itself is excluded.

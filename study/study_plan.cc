@@ -216,6 +216,23 @@ void ApplyOverrides(const StudyOverrides& o, const std::vector<std::string>& opt
   }
 }
 
+// The wind fixed in the earth frame needs the yacht's twa; a crew crossing and the sails'
+// trimming start at head to wind, which only an earth-fixed wind defines.
+void CheckTackSchedule(const StudyDesc& s, const VesselFunctions& f, const InstationaryPlan& plan, Reader& r) {
+  const std::string study = "study '" + s.name + "'";
+  if (plan.true_wind == "earth" && f.FindInput("twa") < 0)
+    r.Error(s.range, study + " fixes the true wind in the earth frame, but vessel '" + s.vessel +
+                         "' has no input 'twa' (the true wind angle from the bow)");
+  const bool scheduled = !plan.crew.empty() || plan.sail_trim == "trimmed";
+  if (scheduled && plan.true_wind != "earth")
+    r.Error(s.range, study + " moves the crew or trims the sails from head to wind on, which needs "
+                             "`true_wind = earth;` (the wind's direction in the earth frame)");
+  if (!plan.crew.empty() && f.FindParam(plan.crew + ".y") < 0)
+    r.Error(s.range, study + ": the crew '" + plan.crew + "' has no parameter '" + plan.crew + ".y'");
+  if (plan.sail_trim == "trimmed" && plan.approach.empty())
+    r.Error(s.range, study + " trims the sails back to the approach's optimum, but names no approach study");
+}
+
 }  // namespace
 
 bool PrepareLaws(InstationaryPlan* plan, const LoadedVessel& v, Program& program, Diagnostics& d) {
@@ -231,9 +248,10 @@ bool PrepareLaws(InstationaryPlan* plan, const LoadedVessel& v, Program& program
       ok = false;
       continue;
     }
-    if (dim != f.inputs[law.slot].dim) {
+    const Dimension& want = law.is_param ? f.params[law.slot].dim : f.inputs[law.slot].dim;
+    if (dim != want) {
       d.Error(law.expr->range, "the law for '" + law.target + "' gives " + dim.ToString() + ", but '" + law.target +
-                                   "' is " + f.inputs[law.slot].dim.ToString());
+                                   "' is " + want.ToString());
       ok = false;
     }
   }
@@ -435,12 +453,14 @@ bool PlanInstationary(const StudyDesc& s, const LoadedVessel& v, const StudyOver
       bool state = false;
       for (const auto& in : v.compiled->functions().inputs)
         if (in.name == it.target && in.kind == InputKind::kState) state = true;
-      if (t.kind != Target::kInput || state) {
-        r.Error(it.range, "a control law sets a control or environment input, and '" + it.target + "' is not one");
+      if ((t.kind != Target::kInput && t.kind != Target::kParam) || state) {
+        r.Error(it.range, "a control law sets a control or environment input or a module parameter, and '" +
+                              it.target + "' is none");
         continue;
       }
       ControlLawSpec law;
       law.target = it.target;
+      law.is_param = t.kind == Target::kParam;
       law.slot = t.slot;
       law.expr = it.law;
       law.range = it.range;
@@ -464,6 +484,7 @@ bool PlanInstationary(const StudyDesc& s, const LoadedVessel& v, const StudyOver
   if (plan->rudder_order && v.compiled->functions().FindInput(plan->rudder_input) < 0)
     r.Error(s.range, "study '" + s.name + "' gives a rudder order, but vessel '" + s.vessel + "' has no input '" +
                          plan->rudder_input + "' (set rudder_input)");
+  CheckTackSchedule(s, v.compiled->functions(), *plan, r);
   return r.ok;
 }
 

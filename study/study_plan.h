@@ -61,18 +61,24 @@ struct StationaryPlan {
 
 // A study's rudder order, read once by the planner straight into the options of the
 // runtime's order (runtime/manoeuvre/orders.h, autopilot.h), with named SI fields; the run adds
-// only the rudder angle of the approach (approach_rudder_rad, initial_rudder_rad).
+// only the rudder angle of the approach (approach_rudder_rad, initial_rudder_rad) and, for a
+// tack, the approach heading: a TackOrder's target_course_rad is the heading change, signed
+// as the heading (> 0 turning to port), which the run adds to the heading at the start.
 using FixedOrder = rt::manoeuvre::FixedRudder::Options;             // fixed(angle)
 using TurningCircleOrder = rt::manoeuvre::TurningCircle::Options;   // turning_circle(angle, side)
 using ZigZagOrder = rt::manoeuvre::ZigZag::Options;                 // zigzag(rudder, heading, side)
 using PullOutOrder = rt::manoeuvre::PullOut::Options;               // pull_out(angle, side[, time])
 using AutopilotOrder = rt::manoeuvre::Autopilot::Options;           // autopilot(course, kp[, ki[, kd]])
-using RudderOrderSpec = std::variant<FixedOrder, TurningCircleOrder, ZigZagOrder, PullOutOrder, AutopilotOrder>;
+using TackOrder = rt::manoeuvre::Tack::Options;  // tack(rudder, heading change, side[, kp[, ki[, kd]]])
+using RudderOrderSpec =
+    std::variant<FixedOrder, TurningCircleOrder, ZigZagOrder, PullOutOrder, AutopilotOrder, TackOrder>;
 
-// `law X = expr;`: a control input set at every evaluation from the time and the state.
+// `law X = expr;`: a control input, or a module parameter (crew.y), set at every evaluation
+// from the time and the state.
 struct ControlLawSpec {
   std::string target;
-  int slot = -1;                    // the input it sets
+  bool is_param = false;            // slot is a parameter slot, not an input slot
+  int slot = -1;                    // the input (or parameter) it sets
   const ast::Expr* expr = nullptr;  // lowered by PrepareLaws
   SourceRange range;
   std::shared_ptr<Graph> graph;     // over the vessel's inputs, then t
@@ -90,9 +96,24 @@ struct InstationaryPlan {
   double rudder_limit = 35.0 * 3.14159265358979323846 / 180.0;
   double rudder_rate = 2.32 * 3.14159265358979323846 / 180.0;  // IMO minimum: 35 to 30 deg in 28 s
   double rudder_time_constant = 0.0;
+  double tack_handover = 0.0;  // a tack's autopilot takes over this far short of the new course
   std::vector<ControlLawSpec> laws;
   std::string approach;  // a stationary study run first
   double realtime = 0;   // 0: as fast as possible; 1: wall-clock speed
+  // `true_wind = earth;`: the true wind keeps the direction it has at the start (the heading
+  // plus twa), so that twa = wrap(wind_from - psi) as the boat turns; `bow` (the default): twa
+  // is what the study sets, turning with the boat.
+  std::string true_wind = "bow";
+  // The crew's crossing in a tack: the instance whose athwartship position `y` (crew.y) moves
+  // from its start value to the mirror over crew_time, from the moment the bow crosses the
+  // true wind (a smooth step, so that its velocity is continuous).
+  std::string crew;  // empty: the crew stays where it is
+  double crew_time = 4.0;
+  // The sails through a tack: `held` (their trim stays), or `trimmed`: at head to wind the
+  // approach's trimmed sail parameters restart from the approach study's `from` values and
+  // return linearly to the approach's optimum over trim_time.
+  std::string sail_trim = "held";
+  double trim_time = 10.0;
 };
 
 std::string StudyMode(const StudyDesc& s);

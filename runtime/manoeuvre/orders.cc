@@ -292,6 +292,9 @@ bool Tack::Options::IsValid(double rudder_limit_rad, std::string* error) const {
   if (approach_course_rad && !std::isfinite(*approach_course_rad)) {
     return Fail(error, "tack: the approach course is not a finite number");
   }
+  if (!(handover_before_rad >= 0.0) || !std::isfinite(handover_before_rad)) {
+    return Fail(error, "tack: the handover before the target course must be a finite angle, at least 0");
+  }
   if (!(rudder_angle_rad > 0.0)) {
     return Fail(error, fmt::format("tack: the rudder angle must be positive (the direction is "
                                    "set by turn_to); it is {:g} deg",
@@ -348,7 +351,7 @@ double Tack::Command(double t_s, double psi_rad, double r_rad_s) {
   }
   if (phase_ == Phase::kTurning) {
     const double change = heading_.Update(psi_rad);
-    if (TurnSign(options_.turn_to) * change >= std::abs(required_change_rad_)) {
+    if (TurnSign(options_.turn_to) * change >= std::abs(required_change_rad_) - options_.handover_before_rad) {
       phase_ = Phase::kHolding;
       handover_s_ = t_s;
       pilot_.Reset();  // a fresh integral: the held rudder says nothing about the new course

@@ -195,6 +195,10 @@ class Tack : public RudderOrder {
     // direction is the study's, not the shorter way round.
     Side turn_to = Side::kPort;
     double rudder_angle_rad = DegToRad(30.0);  // magnitude held during the turn
+    // The autopilot takes over this far short of the target course (0: on reaching it), so that
+    // its derivative term can check the swing of a boat turning fast: Hochkirch & Brandt's
+    // "certain course angle on the other tack" need not be the course then held.
+    double handover_before_rad = 0.0;
     double t_execute_s = 0.0;
     std::optional<double> approach_course_rad;
     double approach_rudder_rad = 0.0;
