@@ -19,6 +19,12 @@ fi
 if [ -f models/yd41.vsl ]; then
   run solve models/yd41.vsl --study vpp -o out/yd41_vpp.csv --json out/yd41_vpp.json --polar out/yd41_polar.csv --plot out/yd41_polar.svg
 fi
+if [ -f models/dyna10.vsl ]; then
+  run simulate models/dyna10.vsl --study tack -o out/dyna10_tack.csv --metrics out/dyna10_tack.json --plots out/dyna10_tack
+fi
+if [ -f models/yd41.vsl ]; then
+  run simulate models/yd41.vsl --study tack -o out/yd41_tack.csv --metrics out/yd41_tack.json --plots out/yd41_tack
+fi
 if [ -f models/mariner.vsl ]; then
   run simulate models/mariner.vsl --study turn20_starboard -o out/mariner_turn20.csv --metrics out/mariner_turn20.json --plots out/mariner_turn20
   run simulate models/mariner.vsl --study zigzag20_starboard -o out/mariner_zigzag20.csv --metrics out/mariner_zigzag20.json --plots out/mariner_zigzag20

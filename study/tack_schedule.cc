@@ -22,8 +22,14 @@ void TackSchedule::Sample(double t_s, double psi_rad) {
 }
 
 void TackSchedule::Apply(double t_s, double* params) const {
-  if (!head_to_wind_s_) return;  // before head to wind the parameters are the approach's
-  const double since = std::max(t_s - *head_to_wind_s_, 0.0);
+  // A function of t alone, written whole: a stepper that interpolates its samples evaluates at
+  // times before the step that noticed head to wind.
+  const double since = head_to_wind_s_ ? t_s - *head_to_wind_s_ : -1.0;
+  if (since < 0) {
+    if (o_.crew_slot >= 0) params[o_.crew_slot] = o_.crew_y0_m;
+    for (const Sail& s : o_.sails) params[s.slot] = s.optimum;
+    return;
+  }
   if (o_.crew_slot >= 0) {
     const double tau = std::min(since / o_.crew_time_s, 1.0);
     const double step = tau * tau * (3 - 2 * tau);

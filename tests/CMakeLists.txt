@@ -37,3 +37,9 @@ add_test(NAME outputs_tests COMMAND outputs_tests)
 
 # The front end under a mutation fuzzer.
 add_subdirectory(fuzz)
+
+# The sailing yacht's tack on the YD-41 (issue 13), apart from app_tests so that it runs alongside.
+add_executable(tack_app_tests tack_app_test.cc)
+target_link_libraries(tack_app_tests PRIVATE vsl_study Catch2::Catch2WithMain)
+target_compile_definitions(tack_app_tests PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME tack_app_tests COMMAND tack_app_tests)

@@ -1,0 +1,212 @@
+// The sailing yacht's tack end to end (issue 13) on the YD-41, whose typed hydrostatics keep a
+// 200 s run well under a second: the state long after the tack is the 4-DOF VPP equilibrium on
+// the other tack, a tack one way mirrors the tack the other way, the integrators agree, the
+// crew and the sails follow their schedule, and the rig's forces stay finite and continuous as
+// the apparent wind passes through the bow.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/base/units.h"
+#include "study/instationary_run.h"
+#include "study/stationary_run.h"
+#include "study/study_plan.h"
+#include "study/vessel_setup.h"
+
+using namespace vsl;
+using base::kDegToRad;
+using base::kRadToDeg;
+
+namespace {
+
+struct Yd41 {
+  std::unique_ptr<Compilation> c;
+  std::unique_ptr<study::LoadedVessel> v;
+  Yd41() {
+    CompileOptions o = CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
+    c = std::make_unique<Compilation>(o, [](const Diagnostic& d) { UNSCOPED_INFO(Render(d)); });
+    REQUIRE(c->Load({std::string(VSL_SOURCE_DIR) + "/models/yd41.vsl"}));
+    study::LoadOptions lo;
+    lo.jacobian_params = study::StudyJacobianParams(*c->program().FindStudy("close_hauled_port"));
+    v = study::LoadVessel(*c, "YD41", lo);
+    REQUIRE(v);
+  }
+  const VesselFunctions& f() const { return v->compiled->functions(); }
+  int Input(const char* name) const {
+    int s = f().FindInput(name);
+    REQUIRE(s >= 0);
+    return s;
+  }
+  study::InstationaryRun Tack(const std::string& name, const std::vector<std::string>& sets = {}) {
+    const StudyDesc* s = c->program().FindStudy(name);
+    REQUIRE(s);
+    study::StudyOverrides o;
+    std::string error;
+    REQUIRE(study::ParseAssignments(sets, &o.sets, &error));
+    study::InstationaryPlan plan;
+    REQUIRE(study::PlanInstationary(*s, *v, o, &plan, c->diagnostics()));
+    auto run = study::RunInstationary(plan, *v, c->program(), c->diagnostics());
+    INFO(run.message);
+    REQUIRE(run.ok);
+    REQUIRE(run.result.ok());
+    return run;
+  }
+  study::PointResult Vpp(const std::string& name) {
+    const StudyDesc* s = c->program().FindStudy(name);
+    REQUIRE(s);
+    study::StationaryPlan plan;
+    REQUIRE(study::PlanStationary(*s, *v, {}, &plan, c->diagnostics()));
+    auto points = study::RunStationary(plan, *v, study::RunOptions{1, false}).points;
+    REQUIRE(points.size() == 1);
+    REQUIRE(points[0].converged);
+    return points[0];
+  }
+};
+
+// What a tack run shows of itself, for comparing runs: extremes and events of the transient.
+struct Shape {
+  double max_heading_rad = -1e9, min_speed_m_s = 1e9, max_heel_rad = 0, max_yaw_rate_rad_s = 0, head_to_wind_s = 0;
+};
+Shape ShapeOf(const study::InstationaryRun& run) {
+  Shape s;
+  for (const auto& x : run.result.samples) {
+    s.max_heading_rad = std::max(s.max_heading_rad, std::fabs(x.state[5]));
+    s.min_speed_m_s = std::min(s.min_speed_m_s, std::hypot(x.state[6], x.state[7]));
+    s.max_heel_rad = std::max(s.max_heel_rad, std::fabs(x.state[3]));
+    s.max_yaw_rate_rad_s = std::max(s.max_yaw_rate_rad_s, std::fabs(x.state[11]));
+  }
+  REQUIRE(run.head_to_wind_s);
+  s.head_to_wind_s = *run.head_to_wind_s;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("YD-41 tack: long after it the yacht sails the 4-DOF VPP equilibrium of the other tack", "[tack]") {
+  Yd41 y;
+  const auto run = y.Tack("tack");
+  const auto vpp = y.Vpp("close_hauled_starboard");
+  const auto q = study::VppPointOf(vpp, y.f());
+  const auto& end = run.result.samples.back();
+  const double u = end.state[6], v = end.state[7];
+  INFO("end: vs " << std::hypot(u, v) << " m/s, heel " << end.state[3] * kRadToDeg << " deg, leeway "
+                  << std::atan2(v, u) * kRadToDeg << " deg, rudder " << end.inputs[y.Input("rudder")] * kRadToDeg);
+  CHECK(std::hypot(u, v) == Approx(q.vs_ms).epsilon(0.005));
+  CHECK(std::fabs(end.state[3] - q.heel_rad) * kRadToDeg < 0.2);
+  CHECK(std::fabs(std::atan2(v, u) - q.leeway_rad) * kRadToDeg < 0.2);
+  CHECK(std::fabs(end.inputs[y.Input("rudder")] - q.rudder_rad) * kRadToDeg < 0.2);
+  // On the new close-hauled course: the true wind 37 deg on the starboard bow.
+  CHECK(end.inputs[y.Input("twa")] * kRadToDeg == Approx(-37).margin(0.2));
+}
+
+// At a fixed step the two tacks are mirror images to round-off. An adaptive run is not: the
+// rudder order and the autopilot decide once per accepted step, and the error test's choice of
+// steps, which the 1e-15 differences of the two approaches can tip, changes the steps at which
+// they decide; the two adaptive tacks then differ by a few tenths of a degree in the swing.
+TEST_CASE("YD-41 tack: from port to starboard tack mirrors the tack from starboard to port", "[tack]") {
+  Yd41 y;
+  const std::vector<std::string> fixed = {"integrator=rk4", "step=0.05s"};
+  const auto a = y.Tack("tack", fixed), b = y.Tack("tack_starboard", fixed);
+  REQUIRE(a.result.samples.size() == b.result.samples.size());
+  const int rudder = y.Input("rudder");
+  double worst = 0;
+  for (size_t i = 0; i < a.result.samples.size(); ++i) {
+    const auto &p = a.result.samples[i], &s = b.result.samples[i];
+    for (int k : {1, 3, 5, 7, 9, 11}) worst = std::max(worst, std::fabs(p.state[k] + s.state[k]));  // y, phi, psi, v, p, r
+    for (int k : {0, 6}) worst = std::max(worst, std::fabs(p.state[k] - s.state[k]));               // x, u
+    worst = std::max(worst, std::fabs(p.inputs[rudder] + s.inputs[rudder]));
+  }
+  CHECK(worst < 1e-9);
+  const Shape sa = ShapeOf(a), sb = ShapeOf(b);
+  CHECK(sa.head_to_wind_s == Approx(sb.head_to_wind_s).epsilon(1e-9));
+  CHECK(sa.max_heading_rad == Approx(sb.max_heading_rad).epsilon(1e-9));
+  CHECK(sa.max_heel_rad == Approx(sb.max_heel_rad).epsilon(1e-9));
+  CHECK(sa.min_speed_m_s == Approx(sb.min_speed_m_s).epsilon(1e-9));
+  // The studies as written (Cash-Karp): the same manoeuvre within 1 %.
+  const Shape ca = ShapeOf(y.Tack("tack")), cb = ShapeOf(y.Tack("tack_starboard"));
+  CHECK(ca.head_to_wind_s == Approx(cb.head_to_wind_s).epsilon(0.01));
+  CHECK(ca.max_heading_rad == Approx(cb.max_heading_rad).epsilon(0.01));
+  CHECK(ca.max_heel_rad == Approx(cb.max_heel_rad).epsilon(0.01));
+  CHECK(ca.min_speed_m_s == Approx(cb.min_speed_m_s).epsilon(0.01));
+}
+
+TEST_CASE("YD-41 tack: Cash-Karp at two tolerances and RK4 at a small step agree within 1 %", "[tack]") {
+  Yd41 y;
+  const Shape loose = ShapeOf(y.Tack("tack", {"rtol=1e-5", "atol=1e-7"}));
+  const Shape tight = ShapeOf(y.Tack("tack"));
+  const Shape rk4 = ShapeOf(y.Tack("tack", {"integrator=rk4", "step=0.02s"}));
+  for (const Shape* s : {&loose, &rk4}) {
+    CHECK(s->head_to_wind_s == Approx(tight.head_to_wind_s).epsilon(0.01));
+    CHECK(s->max_heading_rad == Approx(tight.max_heading_rad).epsilon(0.01));
+    CHECK(s->min_speed_m_s == Approx(tight.min_speed_m_s).epsilon(0.01));
+    CHECK(s->max_heel_rad == Approx(tight.max_heel_rad).epsilon(0.01));
+    CHECK(s->max_yaw_rate_rad_s == Approx(tight.max_yaw_rate_rad_s).epsilon(0.01));
+  }
+}
+
+TEST_CASE("YD-41 tack: the crew crosses from rail to rail and the sails are trimmed back from head to wind", "[tack]") {
+  Yd41 y;
+  const auto run = y.Tack("tack");
+  const auto vpp = y.Vpp("close_hauled_port");
+  const int crew = y.f().FindParam("crew.y"), flat = y.f().FindParam("rig.flat");
+  REQUIRE(crew >= 0);
+  REQUIRE(flat >= 0);
+  const double y0 = vpp.equilibrium.params[crew], flat0 = vpp.equilibrium.params[flat];
+  REQUIRE(y0 > 0);
+  REQUIRE(run.head_to_wind_s);
+  const double htw = *run.head_to_wind_s;
+  CHECK(htw > 0);
+  double last = y0;
+  for (const auto& s : run.result.samples) {
+    REQUIRE(s.params.size() == y.f().params.size());
+    const double c = s.params[crew];
+    CHECK(c <= last + 1e-12);  // never back
+    last = c;
+    if (s.t < htw) {
+      CHECK(c == y0);
+      CHECK(s.params[flat] == flat0);
+    }
+    if (s.t >= htw + 5.0) CHECK(c == Approx(-y0).margin(1e-12));           // crew_time = 5 s
+    if (s.t >= htw + 12.0) CHECK(s.params[flat] == Approx(flat0).margin(1e-12));  // trim_time = 12 s
+    if (s.t > htw && s.t < htw + 12.0) CHECK(s.params[flat] < flat0 + 1e-12);
+  }
+}
+
+TEST_CASE("YD-41 rig: through the wind its forces are finite and continuous and its heeling moment changes sign",
+          "[tack]") {
+  Yd41 y;
+  const auto& f = y.f();
+  const auto it = std::find(f.instance_names.begin(), f.instance_names.end(), "rig");
+  REQUIRE(it != f.instance_names.end());
+  const size_t rig = it - f.instance_names.begin();
+  std::vector<double> in(f.inputs.size(), 0.0), params = f.param_values, forces(6 * f.instance_names.size());
+  in[y.Input("tws")] = 9.59;
+  in[y.Input("u")] = 3.5;
+  std::vector<std::array<double, 6>> sweep;
+  for (int k = -200; k <= 200; ++k) {  // twa from 20 deg to port to 20 deg to starboard, 0.1 deg apart
+    in[y.Input("twa")] = -0.1 * k * kDegToRad;
+    y.v->model->PerInstance(in.data(), params.data(), forces.data());
+    std::array<double, 6> r;
+    for (int j = 0; j < 6; ++j) {
+      r[j] = forces[6 * rig + j];
+      REQUIRE(std::isfinite(r[j]));
+    }
+    sweep.push_back(r);
+  }
+  // Continuous: no step between neighbours larger than a few per cent of the largest value.
+  for (int j : {0, 1, 3, 5}) {
+    double largest = 0, jump = 0;
+    for (size_t i = 0; i < sweep.size(); ++i) {
+      largest = std::max(largest, std::fabs(sweep[i][j]));
+      if (i) jump = std::max(jump, std::fabs(sweep[i][j] - sweep[i - 1][j]));
+    }
+    INFO("component " << j << ": largest " << largest << ", largest step " << jump);
+    CHECK(jump < 0.05 * largest);
+  }
+  // Wind from port heels to starboard (M_X > 0, phi > 0 is starboard down) and from starboard
+  // the other way; in the wind's eye the sails only flog: no side force, no heeling moment.
+  CHECK(sweep.front()[3] > 0);
+  CHECK(sweep.back()[3] < 0);
+  CHECK(sweep.front()[3] == Approx(-sweep.back()[3]).epsilon(1e-9));
+  CHECK(std::fabs(sweep[200][3]) < 1e-6 * std::fabs(sweep.front()[3]));
+}
