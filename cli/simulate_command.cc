@@ -59,7 +59,7 @@ void AddSimulateCommand(CLI::App& app, int* status) {
   cmd->add_option("--set", a->set, "change a value, e.g. --set duration=600s or --set u=8m/s");
   cmd->add_option("-o,--csv", a->csv, "write the time series as CSV here (default: stdout)");
   cmd->add_option("--metrics", a->metrics, "write the IMO manoeuvring metrics as JSON here");
-  cmd->add_option("--plots", a->plots, "write track.svg and yaw_rate.svg into this folder");
+  cmd->add_option("--plots", a->plots, "write track.svg and yaw_rate.svg (a zig-zag adds heading_rudder.svg, a tack heading_heel_rudder.svg and speed.svg) into this folder");
   cmd->add_option("--realtime", a->realtime, "play at this multiple of wall-clock speed (1 = real time)");
   cmd->add_flag("--interp", a->interp, "use the interpreter instead of the JIT");
   cmd->add_flag("--forces", a->forces,
@@ -139,6 +139,17 @@ void AddSimulateCommand(CLI::App& app, int* status) {
           return;
         }
         std::cerr << "wrote " << p3 << "\n";
+      }
+      if (plan.rudder_order && std::holds_alternative<study::TackOrder>(*plan.rudder_order)) {
+        // Hochkirch & Brandt's Figs 12-13: heading change, heel and rudder, and the speed.
+        std::string p3 = (std::filesystem::path(a->plots) / "heading_heel_rudder.svg").string();
+        std::string p4 = (std::filesystem::path(a->plots) / "speed.svg").string();
+        if (!man::TackAnglesPlot(runs[0], desc->vessel + ": " + desc->name).Write(p3, &error) ||
+            !man::SpeedPlot(runs, desc->vessel + ": " + desc->name + ", speed").Write(p4, &error)) {
+          PrintError(error);
+          return;
+        }
+        std::cerr << "wrote " << p3 << " and " << p4 << "\n";
       }
       auto yaw = man::YawRatePlot(runs, desc->vessel + ": " + desc->name + ", yaw rate");
       std::string p1 = (std::filesystem::path(a->plots) / "track.svg").string();

@@ -11,6 +11,7 @@
 #include "runtime/manoeuvre/compliance.h"
 #include "runtime/manoeuvre/orders.h"
 #include "runtime/manoeuvre/steering.h"
+#include "runtime/manoeuvre/tack_metrics.h"
 #include "runtime/manoeuvre/turning_metrics.h"
 #include "runtime/manoeuvre/zigzag_metrics.h"
 #include "study/approach.h"
@@ -229,6 +230,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVes
     m.r_rad_s = s.state[11];
     m.u_m_s = s.state[6];
     m.v_m_s = s.state[7];
+    m.heel_rad = s.state[3];
     m.rudder_rad = rudder_slot >= 0 && rudder_slot < static_cast<int>(s.inputs.size()) ? s.inputs[rudder_slot] : 0;
     run.samples.push_back(m);
   }
@@ -263,6 +265,39 @@ void AddModuleColumns(const InstationaryRun& run, const LoadedVessel& v, base::T
   }
 }
 
+namespace {
+
+// A tack's metrics (tack_metrics.h): the wind's direction from the run (or the approach's heading
+// and twa when the wind turns with the bow), the new course from the order, the reference VMG
+// of the approach, the waterline length from the vessel's lwl (or length). The new tack's
+// steady speed is the run's own (the mean of its last tenth): the run is long enough to settle.
+bool TackReport(const TackOrder& tack, const LoadedVessel& v, const InstationaryRun& run,
+                man::ManoeuvreReport* report, std::string* error) {
+  if (run.samples.empty()) {
+    *error = "the run has no samples";
+    return false;
+  }
+  const VesselFunctions& f = v.compiled->functions();
+  const rt::SimulationSample& first = run.result.samples.front();
+  const int twa = f.FindInput("twa");
+  const double twa0 = twa >= 0 ? first.inputs[twa] : 0.0;
+  man::TackMetricsOptions o;
+  o.t_execute_s = tack.t_execute_s;
+  o.new_course_rad = run.samples[0].psi_rad + tack.target_course_rad;
+  o.wind_from_rad = std::isfinite(run.wind_from_rad) ? run.wind_from_rad : run.samples[0].psi_rad + twa0;
+  o.reference_vmg_m_s = first.state[6] * std::cos(twa0) + first.state[7] * std::sin(twa0);
+  for (const char* name : {"lwl", "length"})
+    if (auto it = v.desc->properties.find(name);
+        o.length_m == 0 && it != v.desc->properties.end() && it->second.kind == StaticValue::kNumber)
+      o.length_m = it->second.number;
+  man::TackMetrics tm;
+  if (!man::ComputeTackMetrics(run.samples, o, &tm, error)) return false;
+  report->tack = tm;
+  return true;
+}
+
+}  // namespace
+
 const char* const kNoManoeuvre =
     "the study gives no rudder order, so no IMO manoeuvre metric applies (every metric is null)";
 
@@ -277,6 +312,7 @@ bool ManoeuvreMetrics(const InstationaryPlan& plan, const LoadedVessel& v, const
   if (auto it = v.desc->properties.find("length");
       it != v.desc->properties.end() && it->second.kind == StaticValue::kNumber)
     length = it->second.number;
+  if (const auto* tack = std::get_if<TackOrder>(&plan.rudder_order.value())) return TackReport(*tack, v, run, report, error);
   man::ComplianceInput ci;
   ci.length_m = length;
   ci.speed_m_s = run.samples.empty() ? 0 : std::hypot(run.samples[0].u_m_s, run.samples[0].v_m_s);

@@ -47,7 +47,7 @@ InstationaryRun RunInstationary(const InstationaryPlan& plan, const LoadedVessel
 // the added-mass terms are in the module that has them and the modules sum to the total force.
 void AddModuleColumns(const InstationaryRun& run, const LoadedVessel& v, base::Table* table);
 
-// The metrics of a turning circle, pull-out or zig-zag, with the compliance table when the
+// The metrics of a turning circle, pull-out, zig-zag or tack, with the compliance table when the
 // vessel gives its length; a study without a rudder order gets a report of nulls with the
 // note kNoManoeuvre. False with a sentence when the manoeuvre cannot be measured.
 extern const char* const kNoManoeuvre;
