@@ -14,6 +14,7 @@
 #include "study/vessel_setup.h"
 
 using namespace vsl;
+namespace man = rt::manoeuvre;
 using base::kDegToRad;
 using base::kRadToDeg;
 
@@ -51,6 +52,26 @@ struct Yd41 {
     REQUIRE(run.result.ok());
     return run;
   }
+  // The tack's metrics (runtime/manoeuvre/tack_metrics.h), as `vsl simulate --metrics` has them.
+  man::TackMetrics Metrics(const std::string& name, const std::vector<std::string>& sets = {}) {
+    const StudyDesc* s = c->program().FindStudy(name);
+    study::StudyOverrides o;
+    std::string error;
+    REQUIRE(study::ParseAssignments(sets, &o.sets, &error));
+    study::InstationaryPlan plan;
+    REQUIRE(study::PlanInstationary(*s, *v, o, &plan, c->diagnostics()));
+    auto run = study::RunInstationary(plan, *v, c->program(), c->diagnostics());
+    REQUIRE(run.ok);
+    man::ManoeuvreReport report;
+    INFO(error);
+    REQUIRE(study::ManoeuvreMetrics(plan, *v, run, "", &report, &error));
+    REQUIRE(report.tack);
+    REQUIRE(report.tack->time_to_head_to_wind_s);
+    REQUIRE(report.tack->time_to_new_course_s);
+    REQUIRE(report.tack->time_to_stable_heel_s);
+    REQUIRE(report.tack->time_to_speed_regained_s);
+    return *report.tack;
+  }
   study::PointResult Vpp(const std::string& name) {
     const StudyDesc* s = c->program().FindStudy(name);
     REQUIRE(s);
@@ -78,6 +99,18 @@ Shape ShapeOf(const study::InstationaryRun& run) {
   REQUIRE(run.head_to_wind_s);
   s.head_to_wind_s = *run.head_to_wind_s;
   return s;
+}
+
+// Every metric of two tacks within `tol` (relative).
+void Agree(const man::TackMetrics& a, const man::TackMetrics& b, double tol) {
+  CHECK(*a.time_to_head_to_wind_s == Approx(*b.time_to_head_to_wind_s).epsilon(tol));
+  CHECK(*a.time_to_new_course_s == Approx(*b.time_to_new_course_s).epsilon(tol));
+  CHECK(*a.time_to_stable_heel_s == Approx(*b.time_to_stable_heel_s).epsilon(tol));
+  CHECK(*a.time_to_speed_regained_s == Approx(*b.time_to_speed_regained_s).epsilon(tol));
+  CHECK(a.min_speed_m_s == Approx(b.min_speed_m_s).epsilon(tol));
+  CHECK(a.max_heel_rad == Approx(b.max_heel_rad).epsilon(tol));
+  CHECK(a.max_yaw_rate_rad_s == Approx(b.max_yaw_rate_rad_s).epsilon(tol));
+  CHECK(a.distance_lost_m == Approx(b.distance_lost_m).epsilon(tol));
 }
 
 }  // namespace
@@ -117,31 +150,19 @@ TEST_CASE("YD-41 tack: from port to starboard tack mirrors the tack from starboa
     worst = std::max(worst, std::fabs(p.inputs[rudder] + s.inputs[rudder]));
   }
   CHECK(worst < 1e-9);
-  const Shape sa = ShapeOf(a), sb = ShapeOf(b);
-  CHECK(sa.head_to_wind_s == Approx(sb.head_to_wind_s).epsilon(1e-9));
-  CHECK(sa.max_heading_rad == Approx(sb.max_heading_rad).epsilon(1e-9));
-  CHECK(sa.max_heel_rad == Approx(sb.max_heel_rad).epsilon(1e-9));
-  CHECK(sa.min_speed_m_s == Approx(sb.min_speed_m_s).epsilon(1e-9));
+  CHECK(ShapeOf(a).head_to_wind_s == Approx(ShapeOf(b).head_to_wind_s).epsilon(1e-9));
+  const auto ma = y.Metrics("tack", fixed), mb = y.Metrics("tack_starboard", fixed);
+  Agree(ma, mb, 1e-9);
+  CHECK(ma.turn_sign == -mb.turn_sign);
   // The studies as written (Cash-Karp): the same manoeuvre within 1 %.
-  const Shape ca = ShapeOf(y.Tack("tack")), cb = ShapeOf(y.Tack("tack_starboard"));
-  CHECK(ca.head_to_wind_s == Approx(cb.head_to_wind_s).epsilon(0.01));
-  CHECK(ca.max_heading_rad == Approx(cb.max_heading_rad).epsilon(0.01));
-  CHECK(ca.max_heel_rad == Approx(cb.max_heel_rad).epsilon(0.01));
-  CHECK(ca.min_speed_m_s == Approx(cb.min_speed_m_s).epsilon(0.01));
+  Agree(y.Metrics("tack"), y.Metrics("tack_starboard"), 0.01);
 }
 
 TEST_CASE("YD-41 tack: Cash-Karp at two tolerances and RK4 at a small step agree within 1 %", "[tack]") {
   Yd41 y;
-  const Shape loose = ShapeOf(y.Tack("tack", {"rtol=1e-5", "atol=1e-7"}));
-  const Shape tight = ShapeOf(y.Tack("tack"));
-  const Shape rk4 = ShapeOf(y.Tack("tack", {"integrator=rk4", "step=0.02s"}));
-  for (const Shape* s : {&loose, &rk4}) {
-    CHECK(s->head_to_wind_s == Approx(tight.head_to_wind_s).epsilon(0.01));
-    CHECK(s->max_heading_rad == Approx(tight.max_heading_rad).epsilon(0.01));
-    CHECK(s->min_speed_m_s == Approx(tight.min_speed_m_s).epsilon(0.01));
-    CHECK(s->max_heel_rad == Approx(tight.max_heel_rad).epsilon(0.01));
-    CHECK(s->max_yaw_rate_rad_s == Approx(tight.max_yaw_rate_rad_s).epsilon(0.01));
-  }
+  const auto tight = y.Metrics("tack");
+  Agree(y.Metrics("tack", {"rtol=1e-5", "atol=1e-7"}), tight, 0.01);
+  Agree(y.Metrics("tack", {"integrator=rk4", "step=0.02s"}), tight, 0.01);
 }
 
 TEST_CASE("YD-41 tack: the crew crosses from rail to rail and the sails are trimmed back from head to wind", "[tack]") {
