@@ -181,6 +181,26 @@ TEST_CASE("a tack holds the rudder over to the target course, then the autopilot
   CHECK(RadToDeg(WrapToPi(samples2.back().psi_rad)) == Approx(100.0).margin(0.01));
 }
 
+TEST_CASE("a tack's autopilot may take over short of the target course", "[orders]") {
+  std::string error;
+  Tack::Options o;
+  o.target_course_rad = DegToRad(74.0);
+  o.turn_to = Side::kPort;
+  o.rudder_angle_rad = DegToRad(25.0);
+  o.handover_before_rad = DegToRad(20.0);
+  auto tack = Tack::Create(o, kLimit, &error);
+  REQUIRE(tack);
+  tack->Command(0.0, 0.0, 0.0);
+  CHECK(RadToDeg(tack->Command(1.0, DegToRad(53.9), 0.3)) == Approx(-25.0));  // still turning
+  CHECK(tack->phase() == Tack::Phase::kTurning);
+  tack->Command(2.0, DegToRad(54.1), 0.3);  // 20 deg short: the autopilot holds 74 deg
+  CHECK(tack->phase() == Tack::Phase::kHolding);
+  CHECK(*tack->handover_time_s() == 2.0);
+  o.handover_before_rad = -1.0;
+  CHECK_FALSE(Tack::Create(o, kLimit, &error));
+  CHECK_THAT(error, Catch::Contains("handover"));
+}
+
 TEST_CASE("steering called at any time reads the rudder off its order history", "[orders]") {
   std::string error;
   Rudder::Options rudder;
