@@ -46,6 +46,12 @@ target_compile_definitions(steer_tests PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DI
 add_dependencies(steer_tests vsl)
 add_test(NAME steer_tests COMMAND steer_tests)
 
+# The sailing yacht's tack on the YD-41 (issue 13), apart from app_tests so that it runs alongside.
+add_executable(tack_app_tests tack_app_test.cc)
+target_link_libraries(tack_app_tests PRIVATE vsl_study Catch2::Catch2WithMain)
+target_compile_definitions(tack_app_tests PRIVATE VSL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_test(NAME tack_app_tests COMMAND tack_app_tests)
+
 # The compiled-code cache through the vsl command: racing processes, warm and --no-cache runs
 # byte-identical, `vsl cache clear`.
 add_test(NAME cache_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cache_cli_test.sh $<TARGET_FILE:vsl>
