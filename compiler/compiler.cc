@@ -180,24 +180,30 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
     cv->externs_.push_back(it->second);
   }
   const VesselFunctions& f = cv->f_;
-  std::vector<FunctionSpec> specs = {{"vsl_total", f.total},
-                                     {"vsl_per_instance", f.per_instance},
-                                     {"vsl_reports", f.report_roots},
-                                     {"vsl_jacobian", f.jacobian}};
+  // The partials are the Jacobian's own roots for those columns: the same expressions.
+  const int zero = cv->f_.graph->Const(0);
+  cv->partial_columns_ = static_cast<int>(options.partial_inputs.size());
+  cv->partial_roots_.assign(6 * options.partial_inputs.size(), zero);
+  for (size_t c = 0; c < options.partial_inputs.size(); ++c)
+    if (int slot = f.FindInput(options.partial_inputs[c]); slot >= 0)
+      for (int row = 0; row < 6; ++row)
+        cv->partial_roots_[row * options.partial_inputs.size() + c] = f.jacobian[row * f.jacobian_cols() + slot];
+  std::vector<FunctionSpec> specs = cv->Specs();
   if (options.interpret) {
     for (const auto& s : specs) cv->interpreters_.push_back(std::make_unique<Interpreter>(g, s.roots, cv->externs_));
     return cv;
   }
   std::string error;
-  // The total is hot (every Newton iteration and Runge-Kutta stage); the Jacobian is evaluated
-  // once per Newton iteration, the breakdowns once per solved point.
+  // The total is hot (every Newton iteration and Runge-Kutta stage), and so are the partials
+  // (the added mass of every Runge-Kutta stage); the Jacobian is evaluated once per Newton
+  // iteration, the breakdowns once per solved point.
   std::unique_ptr<ObjectCodeCache> cache;
   if (!c.options().code_cache.empty())
     cache = std::make_unique<ObjectCodeCache>(c.options().code_cache, [&diags](const std::string& notice) {
       diags.Warning(SourceRange{}, notice);
     });
   cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, options.keep_optimized_ir ? &cv->ir_ : nullptr,
-                          {true, false, false, false}, cache.get());
+                          {true, false, false, false, true}, cache.get());
   if (!cv->jit_) {
     diags.Error(desc->range, error);
     return nullptr;
@@ -210,17 +216,21 @@ CompiledVessel::~CompiledVessel() = default;
 
 bool CompiledVessel::from_cache() const { return jit_ && jit_->from_cache(); }
 
+std::vector<FunctionSpec> CompiledVessel::Specs() const {
+  return {{"vsl_total", f_.total},
+          {"vsl_per_instance", f_.per_instance},
+          {"vsl_reports", f_.report_roots},
+          {"vsl_jacobian", f_.jacobian},
+          {"vsl_partials", partial_roots_}};
+}
+
 void CompiledVessel::Interpret(EntryPoint which, const double* in, const double* p, double* out) const {
   interpreters_[static_cast<int>(which)]->Run(in, p, out);
 }
 
 std::string CompiledVessel::UnoptimizedIr() const {
   llvm::LLVMContext ctx;
-  std::vector<FunctionSpec> specs = {{"vsl_total", f_.total},
-                                     {"vsl_per_instance", f_.per_instance},
-                                     {"vsl_reports", f_.report_roots},
-                                     {"vsl_jacobian", f_.jacobian}};
-  auto m = EmitModule(ctx, *f_.graph, specs, HasContext(externs_));
+  auto m = EmitModule(ctx, *f_.graph, Specs(), HasContext(externs_));
   return ModuleText(*m);
 }
 

@@ -24,6 +24,7 @@ namespace vsl {
 
 class Interpreter;
 class Jit;
+struct FunctionSpec;
 
 struct CompileOptions {
   // Where `import "x"` looks after the importing file's own folder.
@@ -75,11 +76,16 @@ struct VesselOptions {
   std::map<std::string, ExternBinding> externs;  // runtime functions by name
   bool interpret = false;                        // the interpreter instead of the JIT
   bool keep_optimized_ir = false;                // keep the O2 IR text (vsl compile --emit=llvm)
+  // The inputs of the fifth entry point, Partials: the Jacobian's columns of these inputs
+  // alone, in this order (a name the vessel does not read gives a zero column). A caller that
+  // needs a few columns at every evaluation (the runtime: the accelerations, for the added
+  // mass) gets them without the rest of the Jacobian and its runtime functions' partials.
+  std::vector<std::string> partial_inputs;
 };
 
-// The four native functions of a compiled vessel, in the order Build compiles them.
-enum class EntryPoint { kTotal, kPerInstance, kReports, kJacobian };
-inline constexpr int kEntryPoints = 4;
+// The five native functions of a compiled vessel, in the order Build compiles them.
+enum class EntryPoint { kTotal, kPerInstance, kReports, kJacobian, kPartials };
+inline constexpr int kEntryPoints = 5;
 
 class CompiledVessel {
  public:
@@ -97,6 +103,9 @@ class CompiledVessel {
   void Reports(const double* in, const double* p, double* out) const { Call(EntryPoint::kReports, in, p, out); }
   // out[6 * jacobian_cols], row-major
   void Jacobian(const double* in, const double* p, double* out) const { Call(EntryPoint::kJacobian, in, p, out); }
+  // out[6 * partial_columns()], row-major: the Jacobian's columns of VesselOptions::partial_inputs
+  void Partials(const double* in, const double* p, double* out) const { Call(EntryPoint::kPartials, in, p, out); }
+  int partial_columns() const { return partial_columns_; }
   bool interpreted() const { return !interpreters_.empty(); }
   // The native code was loaded from the compiled-code cache, not compiled.
   bool from_cache() const;
@@ -116,12 +125,15 @@ class CompiledVessel {
     else Interpret(which, in, p, out);
   }
   void Interpret(EntryPoint which, const double* in, const double* p, double* out) const;
+  std::vector<FunctionSpec> Specs() const;  // the entry points, in EntryPoint order
   VesselFunctions f_;
   const VesselDesc* desc_ = nullptr;
   std::vector<ExternBinding> externs_;
   std::vector<std::unique_ptr<Interpreter>> interpreters_;
   std::unique_ptr<Jit> jit_;
-  NativeFn native_[kEntryPoints] = {nullptr, nullptr, nullptr, nullptr};
+  NativeFn native_[kEntryPoints] = {nullptr, nullptr, nullptr, nullptr, nullptr};
+  std::vector<int> partial_roots_;
+  int partial_columns_ = 0;
   std::string ir_;
 };
 

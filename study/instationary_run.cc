@@ -78,7 +78,7 @@ bool CheckRudderOrder(const InstationaryPlan& plan, std::string* error) {
 }
 
 bool AddedMassIsConstant(const VesselFunctions& f, const std::vector<int>& moving_params) {
-  return f.JacobianIsConstantIn({"udot", "vdot", "wdot", "pdot", "qdot", "rdot"}, moving_params);
+  return f.JacobianIsConstantIn(base::AccelerationInputNames(), moving_params);
 }
 
 InstationaryRun RunInstationary(const InstationaryPlan& plan_in, const LoadedVessel& v, const Program& program,

@@ -1,6 +1,7 @@
 #include "study/study_loader.h"
 
 #include "study/names.h"
+#include "study/study_plan.h"
 
 namespace vsl::study {
 
@@ -31,6 +32,7 @@ bool LoadStudy(Compilation& c, const std::string& file, const std::string& study
         lo.jacobian_params.insert(lo.jacobian_params.end(), more.begin(), more.end());
       }
   lo.interpret = interpret;
+  lo.acceleration_columns = StudyMode(*out->desc) == "instationary";
   // Parameters freed or trimmed from the command line need Jacobian columns as well; a name
   // that is no parameter is left to the study's reader, which says what there is.
   auto is_param = [&](const std::string& name) {

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <map>
 
+#include "runtime/base/state.h"
+
 namespace vsl::study {
 
 namespace {
@@ -41,6 +43,7 @@ std::unique_ptr<LoadedVessel> LoadVessel(Compilation& c, const std::string& name
 
   VesselOptions vo;
   vo.jacobian_params = options.jacobian_params;
+  if (options.acceleration_columns) vo.partial_inputs = base::AccelerationInputNames();
   vo.interpret = options.interpret;
   vo.keep_optimized_ir = options.keep_optimized_ir;
   if (const StaticValue* hull = Property(*desc, "hull")) {

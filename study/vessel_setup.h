@@ -31,6 +31,10 @@ struct LoadOptions {
   std::vector<std::string> jacobian_params;
   bool interpret = false;
   bool keep_optimized_ir = false;
+  // Compile the accelerations' Jacobian columns as an entry point of their own, so that a
+  // simulation whose added mass follows the state takes it without the rest of the Jacobian
+  // (rt::ForceModel::AccelerationJacobian). Only a run in time needs it; it costs compile time.
+  bool acceleration_columns = false;
 };
 
 // Null on failure, with the reasons reported to the compilation's diagnostics.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "runtime/base/state.h"
 #include "study/vessel_setup.h"
 #include "compiler/oracle_check.h"
 
@@ -18,6 +19,29 @@ namespace {
 std::vector<std::string> Files() { return testing::VslFilesUnder({"stdlib", "models", "tests/models"}); }
 
 std::unique_ptr<Compilation> Make() { return testing::MakeCompilation(); }
+
+// The added-mass entry point (ForceModel::AccelerationJacobian) is the Jacobian's acceleration
+// columns, bit for bit: the same expressions, compiled on their own.
+void CheckAccelerationColumns(const study::LoadedVessel& v, int states) {
+  const VesselFunctions& f = v.compiled->functions();
+  std::mt19937 rng(11);
+  std::vector<double> jacobian(6 * f.jacobian_cols()), columns(36);
+  const auto accelerations = base::AccelerationInputNames();
+  for (int k = 0; k < states; ++k) {
+    std::vector<double> in(f.inputs.size());
+    for (size_t i = 0; i < in.size(); ++i) in[i] = testing::DrawInput(f.inputs[i], rng);
+    v.compiled->Jacobian(in.data(), f.param_values.data(), jacobian.data());
+    REQUIRE(v.model->AccelerationJacobian(in.data(), f.param_values.data(), columns.data()));
+    for (int j = 0; j < 6; ++j) {
+      const int slot = f.FindInput(accelerations[j]);
+      for (int row = 0; row < 6; ++row) {
+        const double expected = slot < 0 ? 0.0 : jacobian[row * f.jacobian_cols() + slot];
+        const double got = columns[row * 6 + j];
+        CHECK((got == expected || (std::isnan(got) && std::isnan(expected))));
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -33,6 +57,7 @@ TEST_CASE("every bundled vessel: JIT equals interpreter, Jacobian equals central
       INFO("vessel " << vd.name);
       study::LoadOptions jo, io;
       jo.jacobian_params = io.jacobian_params = {"*"};
+      jo.acceleration_columns = io.acceleration_columns = true;
       io.interpret = true;
       auto jit = study::LoadVessel(*c, vd.name, jo);
       auto interp = study::LoadVessel(*c, vd.name, io);
@@ -40,6 +65,8 @@ TEST_CASE("every bundled vessel: JIT equals interpreter, Jacobian equals central
       REQUIRE(interp);
       ++vessels;
       vsl::testing::CheckAgainstOracle(*jit->compiled, *interp->compiled, 10, &counts);
+      CheckAccelerationColumns(*jit, 3);
+      CheckAccelerationColumns(*interp, 3);
     }
   }
   CHECK(vessels > 0);

@@ -36,6 +36,12 @@ inline const std::vector<std::string>& StateInputNames() {
   return names;
 }
 
+// The names of the accelerations udot ... rdot alone: the inputs an added-mass force reads.
+inline std::vector<std::string> AccelerationInputNames() {
+  const auto& names = StateInputNames();
+  return {names.begin() + kUdot, names.begin() + kUdot + 6};
+}
+
 // The StateIndex of a state variable's name, or -1 for any other name.
 inline int StateIndexOf(std::string_view name) {
   const auto& names = StateInputNames();

@@ -40,6 +40,16 @@ class ForceModel {
   // the exact derivative of Total.
   virtual void Jacobian(const double* inputs, const double* params, double* out) const = 0;
 
+  // out[36], row-major (row = force component, column = udot ... rdot): Jacobian's columns of
+  // the acceleration inputs alone, zero for one the model does not read. The equations of
+  // motion take the added mass from it at every evaluation when it depends on the state; a
+  // model whose other columns are dear (runtime functions differentiated numerically) gives
+  // it without them. False: the model has no such function, and Jacobian is used.
+  virtual bool AccelerationJacobian(const double* inputs, const double* params, double* out) const {
+    (void)inputs, (void)params, (void)out;
+    return false;
+  }
+
   // Total as a plain function, when the model is one (compiled code): the equations of motion
   // call it directly at every evaluation, without the virtual call and the adapter's. It must
   // compute exactly what Total does. Null when there is none; Total is then used.

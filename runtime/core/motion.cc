@@ -216,13 +216,16 @@ inline void MotionEquations::PrepareInputs(double t) {
 }
 
 bool MotionEquations::ComputeAddedMass(double t, std::string* error) {
-  model_.Jacobian(inputs_.data(), params_.data(), jac_.data());
+  // The acceleration columns alone when the model has them; else from the whole Jacobian.
+  double columns[36];
+  const bool alone = model_.AccelerationJacobian(inputs_.data(), params_.data(), columns);
+  if (!alone) model_.Jacobian(inputs_.data(), params_.data(), jac_.data());
   added_.setZero();
   for (int j = 0; j < 6; ++j) {
     const int slot = slots_.state[kUdot + j];
     if (slot < 0) continue;
     for (int i = 0; i < 6; ++i) {
-      const double a = -jac_[static_cast<size_t>(i) * cols_ + slot];
+      const double a = alone ? -columns[i * 6 + j] : -jac_[static_cast<size_t>(i) * cols_ + slot];
       if (!std::isfinite(a)) {
         if (error)
           *error = fmt::format(

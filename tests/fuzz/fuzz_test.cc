@@ -308,8 +308,9 @@ int CompareBackEnds(Compilation& c, const Harness& h, uint64_t index, const std:
       }
     }
     for (const auto& in : States(f, index)) {
-      const size_t sizes[4] = {6, 6 * f.instance_names.size(), f.reports.size(), 6 * size_t(f.jacobian_cols())};
-      for (int which = 0; which < 4; ++which) {
+      const size_t sizes[5] = {6, 6 * f.instance_names.size(), f.reports.size(), 6 * size_t(f.jacobian_cols()),
+                               6 * size_t(jit->compiled->partial_columns())};
+      for (int which = 0; which < 5; ++which) {
         std::vector<double> a(sizes[which], -7.0), b(sizes[which], -7.0);
         const CompiledVessel* back[2] = {jit->compiled.get(), interp->compiled.get()};
         std::vector<double>* out[2] = {&a, &b};
@@ -318,11 +319,12 @@ int CompareBackEnds(Compilation& c, const Harness& h, uint64_t index, const std:
           if (which == 1) back[e]->PerInstance(in.data(), p.data(), out[e]->data());
           if (which == 2) back[e]->Reports(in.data(), p.data(), out[e]->data());
           if (which == 3) back[e]->Jacobian(in.data(), p.data(), out[e]->data());
+          if (which == 4) back[e]->Partials(in.data(), p.data(), out[e]->data());
         }
         const double scale = Scale(a, b, program, in);
         for (size_t k = 0; k < a.size(); ++k) {
           if (Agree(a[k], b[k], scale)) continue;
-          static const char* const kWhat[] = {"total", "per instance", "reports", "Jacobian"};
+          static const char* const kWhat[] = {"total", "per instance", "reports", "Jacobian", "partials"};
           FAIL_CHECK(kWhat[which] << "[" << k << "]: JIT " << a[k] << ", interpreter " << b[k] << " at input "
                                   << (in.empty() ? 0.0 : in[0]));
         }
