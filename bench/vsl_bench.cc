@@ -25,6 +25,7 @@
 #include "bench/hand_written_mariner.h"
 #include "study/approach.h"
 #include "study/instationary_run.h"
+#include "study/study_loader.h"
 #include "study/stationary_run.h"
 #include "study/study_plan.h"
 #include "study/vessel_setup.h"
@@ -68,9 +69,9 @@ double NsPerCall(F&& f, std::vector<double> in, int n) {
   return Median(samples);
 }
 
-double ProcessMs(const std::string& command) {
+double ProcessMs(const std::string& command, int runs = 10) {
   std::vector<double> t;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < runs; ++i) {
     auto t0 = Clock::now();
     int st = std::system((command + " > /dev/null 2>&1").c_str());
     t.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -300,18 +301,21 @@ int YachtTack() {
   //    on the state), each a total and, when the added mass depends on the state, a Jacobian.
   auto cc = Make();
   const std::string file = std::string(VSL_SOURCE_DIR) + "/models/dyna10.vsl";
-  if (!cc->Load({file})) return 1;
-  const vsl::StudyDesc* sd = cc->program().FindStudy("tack");
-  if (!sd) {
-    std::cerr << "vsl_bench: models/dyna10.vsl has no study 'tack'\n";
+  // Loaded as `vsl simulate` loads it (the approach's trim columns, the acceleration columns).
+  vsl::study::LoadedStudy ls;
+  std::string load_error;
+  if (!vsl::study::LoadStudy(*cc, file, "tack", {}, {}, false, &ls, &load_error)) {
+    std::cerr << "vsl_bench: cannot load models/dyna10.vsl's study 'tack': " << load_error << "\n";
     return 1;
   }
-  auto lv = vsl::study::LoadVessel(*cc, sd->vessel, {});
+  const vsl::StudyDesc* sd = ls.desc;
+  auto& lv = ls.vessel;
   vsl::study::InstationaryPlan plan;
-  if (!lv || !vsl::study::PlanInstationary(*sd, *lv, {}, &plan, cc->diagnostics())) return 1;
+  if (!vsl::study::PlanInstationary(*sd, *lv, {}, &plan, cc->diagnostics())) return 1;
+  plan.simulation.duration = 150.0;  // issue 13's benchmark: a 150 s tack
   std::vector<double> run_ms, approach_ms;
   vsl::study::InstationaryRun run;
-  for (int rep = 0; rep < 5; ++rep) {
+  for (int rep = 0; rep < 3; ++rep) {
     auto t0 = Clock::now();
     run = vsl::study::RunInstationary(plan, *lv, cc->program(), cc->diagnostics());
     run_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -329,12 +333,12 @@ int YachtTack() {
   }
   const auto& fv = lv->compiled->functions();
   const bool every_evaluation = !vsl::study::AddedMassIsConstant(fv);
-  std::vector<double> jac(6 * fv.jacobian_cols()), out(6);
+  std::vector<double> jac(36), out(6);
   double sink = 0;
   auto t0 = Clock::now();
   for (const auto& s : run.result.samples) {
     lv->compiled->Total(s.inputs.data(), run.params.data(), out.data());
-    if (every_evaluation) lv->compiled->Jacobian(s.inputs.data(), run.params.data(), jac.data());
+    if (every_evaluation) lv->model->AccelerationJacobian(s.inputs.data(), run.params.data(), jac.data());
     sink += out[0];
   }
   const double per_evaluation_us =
@@ -342,7 +346,7 @@ int YachtTack() {
   const double force_ms = run.result.rhs_evaluations * per_evaluation_us / 1000;
   const double integration_ms = Median(run_ms) - Median(approach_ms);
   if (sink == 42.0) std::cout << "";  // the evaluations' results are used, as in NsPerCall
-  std::cout << fmt::format("\nDYNA10 tack, {:.0f} s, {} (median of 5)\n", run.result.end_time,
+  std::cout << fmt::format("\nDYNA10 tack, {:.0f} s, {} (median of 3)\n", run.result.end_time,
                            plan.simulation.adaptive ? "adaptive" : "fixed step");
   std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "run after compilation", Median(run_ms));
   std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "  of which the approach solve", Median(approach_ms));
@@ -351,10 +355,10 @@ int YachtTack() {
                            run.result.error_test_failures);
   std::cout << fmt::format("  {:<34} {:>9.1f} ms   {:.1f} us each ({}); integrator and control {:.2f}x of it\n",
                            "  its force evaluations alone", force_ms, per_evaluation_us,
-                           every_evaluation ? "total + Jacobian: the added mass follows the state" : "total",
+                           every_evaluation ? "total + the acceleration columns: the added mass follows the state" : "total",
                            (integration_ms - force_ms) / force_ms);
-  double process = ProcessMs(std::string(VSL_BINARY) + " simulate " + file + " --study tack -o /dev/null");
-  std::cout << fmt::format("  {:<34} {:>9.1f} ms\n", "whole process vsl simulate", process);
+  double process = ProcessMs(std::string(VSL_BINARY) + " simulate " + file + " --study tack --set duration=150s -o /dev/null", 1);
+  std::cout << fmt::format("  {:<34} {:>9.1f} ms   (one run)\n", "whole process vsl simulate", process);
   return 0;
 }
 
