@@ -19,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 #include "nlohmann/json.hpp"
+#include "tests/scratch_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -38,16 +39,8 @@ std::string Read(const fs::path& path) {
 }
 
 // A fresh folder per test.
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() / ("vsl_outputs_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string operator/(const std::string& name) const { return (dir / name).string(); }
+struct Scratch : vsl::testing::ScratchFolder {
+  Scratch() : ScratchFolder("vsl_outputs_test") {}
   size_t Count() const { return std::distance(fs::directory_iterator(dir), fs::directory_iterator()); }
 };
 

@@ -21,6 +21,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/scratch_folder.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -36,16 +38,8 @@ std::string Read(const fs::path& path) {
 
 void Write(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-struct Scratch {
-  fs::path dir;
-  Scratch() {
-    static int counter = 0;
-    dir = fs::temp_directory_path() / ("vsl_steer_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string operator/(const std::string& name) const { return (dir / name).string(); }
+struct Scratch : vsl::testing::ScratchFolder {
+  Scratch() : ScratchFolder("vsl_steer_test") {}
 };
 
 struct Run {
