@@ -11,7 +11,12 @@ add_library(vsl_study STATIC names.cc force_model_adapter.cc hull_functions.cc v
 # and manoeuvre types). Private: what only its own files use.
 target_link_libraries(vsl_study
   PUBLIC vsl_base vsl_compiler vsl_core vsl_hydrostatics vsl_manoeuvre nlohmann_json::nlohmann_json
-  PRIVATE vsl_plot vsl_io NLopt::nlopt fmt::fmt PkgConfig::ZMQ ${CMAKE_DL_LIBS})
+  PRIVATE vsl_plot vsl_io NLopt::nlopt fmt::fmt ${CMAKE_DL_LIBS})
+# libzmq is not linked: force_link.cc opens it by its soname when a link module is used (its
+# header gives the declarations), so that a run without a link does not load it and the 13
+# libraries it needs. The soname is the library's ABI version (5 since ZeroMQ 4.0).
+target_include_directories(vsl_study PRIVATE ${ZMQ_INCLUDE_DIRS})
+target_compile_definitions(vsl_study PRIVATE VSL_ZMQ_SONAME="libzmq.so.5")
 
 add_executable(study_tests quantity_range_test.cc study_keys_test.cc vmg_optimum_test.cc polar_test.cc)
 target_link_libraries(study_tests PRIVATE vsl_study Catch2::Catch2WithMain)

@@ -1,5 +1,6 @@
 #include "study/force_link.h"
 
+#include <dlfcn.h>
 #include <zmq.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "fmt/format.h"
@@ -34,6 +36,66 @@ std::string Excerpt(const std::string& m) {
 std::string Exact(double x) { return fmt::format("{:.17g}", x); }
 
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// libzmq, loaded when the first live link opens rather than linked: linked, it and the 13
+// libraries it needs (Kerberos, libsodium, OpenPGM, NORM, ...) were mapped and relocated at every
+// start of `vsl`, about 10 % of the page faults of a warm Mariner run, for a link few runs use.
+// The functions this file calls, each by the declaration <zmq.h> gives it.
+#define VSL_ZMQ_FUNCTIONS(X) \
+  X(zmq_close) \
+  X(zmq_connect) \
+  X(zmq_ctx_new) \
+  X(zmq_ctx_term) \
+  X(zmq_errno) \
+  X(zmq_msg_close) \
+  X(zmq_msg_data) \
+  X(zmq_msg_init) \
+  X(zmq_msg_more) \
+  X(zmq_msg_recv) \
+  X(zmq_msg_size) \
+  X(zmq_poll) \
+  X(zmq_send) \
+  X(zmq_setsockopt) \
+  X(zmq_socket) \
+  X(zmq_socket_monitor) \
+  X(zmq_strerror)
+
+struct ZeroMq {
+#define VSL_ZMQ_MEMBER(f) decltype(&::f) f = nullptr;
+  VSL_ZMQ_FUNCTIONS(VSL_ZMQ_MEMBER)
+#undef VSL_ZMQ_MEMBER
+};
+
+ZeroMq zero_mq;
+std::string zero_mq_error;  // why it could not be loaded, empty once it is
+
+// Loads libzmq once per process; false, with why, when it is not installed or lacks a function.
+bool LoadZeroMq(std::string* error) {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const char* soname = VSL_ZMQ_SONAME;
+    void* handle = dlopen(soname, RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* e = dlerror();
+      zero_mq_error = std::string("a link module needs ZeroMQ (") + soname +
+                      ", Debian package libzmq5), which cannot be loaded: " + (e ? e : "dlopen failed");
+      return;
+    }
+#define VSL_ZMQ_LOAD(f)                                                                                   \
+  zero_mq.f = reinterpret_cast<decltype(&::f)>(dlsym(handle, #f));                                        \
+  if (!zero_mq.f) {                                                                                       \
+    zero_mq_error = std::string("a link module needs ZeroMQ 4.3 or later: ") + soname + " has no " + #f; \
+    return;                                                                                               \
+  }
+    VSL_ZMQ_FUNCTIONS(VSL_ZMQ_LOAD)
+#undef VSL_ZMQ_LOAD
+  });
+  if (!zero_mq_error.empty()) *error = zero_mq_error;
+  return zero_mq_error.empty();
+}
+
+// The loaded functions; only called by a link that LoadZeroMq opened.
+const ZeroMq& Zmq() { return zero_mq; }
 
 }  // namespace
 
@@ -154,28 +216,29 @@ std::unique_ptr<ForceLink> ForceLink::Open(const LinkConfig& config, LinkRecorde
   d.report = [](void* c, VslReportLine line, void* sink) { static_cast<ForceLink*>(c)->Report(line, sink); };
   if (replay) return link;
 
-  link->zmq_context_ = zmq_ctx_new();
+  if (!LoadZeroMq(error)) return nullptr;
+  link->zmq_context_ = Zmq().zmq_ctx_new();
   if (!link->zmq_context_) {
-    *error = std::string("cannot start ZeroMQ: ") + zmq_strerror(zmq_errno());
+    *error = std::string("cannot start ZeroMQ: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
     return nullptr;
   }
-  link->socket_ = zmq_socket(link->zmq_context_, ZMQ_REQ);
+  link->socket_ = Zmq().zmq_socket(link->zmq_context_, ZMQ_REQ);
   const int zero = 0;
-  zmq_setsockopt(link->socket_, ZMQ_LINGER, &zero, sizeof zero);
+  Zmq().zmq_setsockopt(link->socket_, ZMQ_LINGER, &zero, sizeof zero);
   // The monitor tells a lost peer (disconnected) from one that is slow (no event).
   const std::string monitor = fmt::format("inproc://vsl-link-monitor-{}", static_cast<void*>(link.get()));
-  if (zmq_socket_monitor(link->socket_, monitor.c_str(), ZMQ_EVENT_CONNECTED | ZMQ_EVENT_DISCONNECTED) != 0) {
-    *error = std::string("cannot monitor the ZeroMQ socket: ") + zmq_strerror(zmq_errno());
+  if (Zmq().zmq_socket_monitor(link->socket_, monitor.c_str(), ZMQ_EVENT_CONNECTED | ZMQ_EVENT_DISCONNECTED) != 0) {
+    *error = std::string("cannot monitor the ZeroMQ socket: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
     return nullptr;
   }
-  link->monitor_ = zmq_socket(link->zmq_context_, ZMQ_PAIR);
-  zmq_setsockopt(link->monitor_, ZMQ_LINGER, &zero, sizeof zero);
-  if (zmq_connect(link->monitor_, monitor.c_str()) != 0) {
-    *error = std::string("cannot monitor the ZeroMQ socket: ") + zmq_strerror(zmq_errno());
+  link->monitor_ = Zmq().zmq_socket(link->zmq_context_, ZMQ_PAIR);
+  Zmq().zmq_setsockopt(link->monitor_, ZMQ_LINGER, &zero, sizeof zero);
+  if (Zmq().zmq_connect(link->monitor_, monitor.c_str()) != 0) {
+    *error = std::string("cannot monitor the ZeroMQ socket: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
     return nullptr;
   }
-  if (zmq_connect(link->socket_, config.address.c_str()) != 0) {
-    *error = "ZeroMQ cannot connect to " + config.address + ": " + zmq_strerror(zmq_errno());
+  if (Zmq().zmq_connect(link->socket_, config.address.c_str()) != 0) {
+    *error = "ZeroMQ cannot connect to " + config.address + ": " + Zmq().zmq_strerror(Zmq().zmq_errno());
     return nullptr;
   }
   // Wait for the connection, so that a peer that is not there is said so before the run.
@@ -189,17 +252,17 @@ std::unique_ptr<ForceLink> ForceLink::Open(const LinkConfig& config, LinkRecorde
       return nullptr;
     }
     zmq_pollitem_t item{link->monitor_, 0, ZMQ_POLLIN, 0};
-    if (zmq_poll(&item, 1, static_cast<long>(std::ceil(left_ms))) < 0 && zmq_errno() != EINTR) {
-      *error = std::string("ZeroMQ poll failed: ") + zmq_strerror(zmq_errno());
+    if (Zmq().zmq_poll(&item, 1, static_cast<long>(std::ceil(left_ms))) < 0 && Zmq().zmq_errno() != EINTR) {
+      *error = std::string("ZeroMQ poll failed: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
       return nullptr;
     }
     if (!(item.revents & ZMQ_POLLIN)) continue;
     zmq_msg_t m;
-    zmq_msg_init(&m);
+    Zmq().zmq_msg_init(&m);
     uint16_t event = 0;
-    if (zmq_msg_recv(&m, link->monitor_, 0) >= 2) std::memcpy(&event, zmq_msg_data(&m), sizeof event);
-    while (zmq_msg_more(&m)) zmq_msg_recv(&m, link->monitor_, 0);
-    zmq_msg_close(&m);
+    if (Zmq().zmq_msg_recv(&m, link->monitor_, 0) >= 2) std::memcpy(&event, Zmq().zmq_msg_data(&m), sizeof event);
+    while (Zmq().zmq_msg_more(&m)) Zmq().zmq_msg_recv(&m, link->monitor_, 0);
+    Zmq().zmq_msg_close(&m);
     if (event == ZMQ_EVENT_CONNECTED) break;
   }
   return link;
@@ -207,11 +270,11 @@ std::unique_ptr<ForceLink> ForceLink::Open(const LinkConfig& config, LinkRecorde
 
 ForceLink::~ForceLink() {
   if (socket_) {
-    zmq_socket_monitor(socket_, nullptr, 0);
-    zmq_close(socket_);
+    Zmq().zmq_socket_monitor(socket_, nullptr, 0);
+    Zmq().zmq_close(socket_);
   }
-  if (monitor_) zmq_close(monitor_);
-  if (zmq_context_) zmq_ctx_term(zmq_context_);
+  if (monitor_) Zmq().zmq_close(monitor_);
+  if (zmq_context_) Zmq().zmq_ctx_term(zmq_context_);
 }
 
 int ForceLink::Evaluate(const VslEvaluation* e, const double* inputs, const double* params, double* forces,
@@ -277,10 +340,10 @@ bool ForceLink::RoundTrip(double t, bool in_time, const double* a, double* force
   const std::string text = req.dump();
   const auto start = Clock::now();
   // Never blocks: a REQ socket whose peer is gone would wait for it forever.
-  if (zmq_send(socket_, text.data(), text.size(), ZMQ_DONTWAIT) < 0) {
-    *why = zmq_errno() == EAGAIN
+  if (Zmq().zmq_send(socket_, text.data(), text.size(), ZMQ_DONTWAIT) < 0) {
+    *why = Zmq().zmq_errno() == EAGAIN
                ? fmt::format("the peer at {} is gone (lost peer): request {} cannot be sent", config_.address, seq)
-               : fmt::format("cannot send request {} to {}: {}", seq, config_.address, zmq_strerror(zmq_errno()));
+               : fmt::format("cannot send request {} to {}: {}", seq, config_.address, Zmq().zmq_strerror(Zmq().zmq_errno()));
     return false;
   }
   std::string reply;
@@ -347,22 +410,22 @@ bool ForceLink::Receive(std::string* reply, std::string* why) {
       return false;
     }
     zmq_pollitem_t items[2] = {{socket_, 0, ZMQ_POLLIN, 0}, {monitor_, 0, ZMQ_POLLIN, 0}};
-    if (zmq_poll(items, 2, static_cast<long>(std::ceil(left_ms))) < 0) {
-      if (zmq_errno() == EINTR) continue;
-      *why = std::string("ZeroMQ poll failed: ") + zmq_strerror(zmq_errno());
+    if (Zmq().zmq_poll(items, 2, static_cast<long>(std::ceil(left_ms))) < 0) {
+      if (Zmq().zmq_errno() == EINTR) continue;
+      *why = std::string("ZeroMQ poll failed: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
       return false;
     }
     if (items[0].revents & ZMQ_POLLIN) {
       zmq_msg_t m;
-      zmq_msg_init(&m);
-      if (zmq_msg_recv(&m, socket_, 0) < 0) {
-        zmq_msg_close(&m);
-        *why = std::string("cannot receive the reply: ") + zmq_strerror(zmq_errno());
+      Zmq().zmq_msg_init(&m);
+      if (Zmq().zmq_msg_recv(&m, socket_, 0) < 0) {
+        Zmq().zmq_msg_close(&m);
+        *why = std::string("cannot receive the reply: ") + Zmq().zmq_strerror(Zmq().zmq_errno());
         return false;
       }
-      reply->assign(static_cast<const char*>(zmq_msg_data(&m)), zmq_msg_size(&m));
-      const bool more = zmq_msg_more(&m);
-      zmq_msg_close(&m);
+      reply->assign(static_cast<const char*>(Zmq().zmq_msg_data(&m)), Zmq().zmq_msg_size(&m));
+      const bool more = Zmq().zmq_msg_more(&m);
+      Zmq().zmq_msg_close(&m);
       if (more) {
         *why = fmt::format("malformed reply from the peer at {}: several frames, where the schema has one",
                            config_.address);
@@ -372,11 +435,11 @@ bool ForceLink::Receive(std::string* reply, std::string* why) {
     }
     if (items[1].revents & ZMQ_POLLIN) {
       zmq_msg_t m;
-      zmq_msg_init(&m);
+      Zmq().zmq_msg_init(&m);
       uint16_t event = 0;
-      if (zmq_msg_recv(&m, monitor_, 0) >= 2) std::memcpy(&event, zmq_msg_data(&m), sizeof event);
-      while (zmq_msg_more(&m)) zmq_msg_recv(&m, monitor_, 0);
-      zmq_msg_close(&m);
+      if (Zmq().zmq_msg_recv(&m, monitor_, 0) >= 2) std::memcpy(&event, Zmq().zmq_msg_data(&m), sizeof event);
+      while (Zmq().zmq_msg_more(&m)) Zmq().zmq_msg_recv(&m, monitor_, 0);
+      Zmq().zmq_msg_close(&m);
       if (event == ZMQ_EVENT_DISCONNECTED) {
         *why = fmt::format("the peer at {} closed the connection before it replied (lost peer)", config_.address);
         return false;
