@@ -1,8 +1,12 @@
 // The `vsl` command line: one subcommand per job, messages on stderr, results on stdout or
 // in the named files, exit 0 on success and non-zero (below 128) on any failure.
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <new>
@@ -13,14 +17,53 @@
 #include "cli/common.h"
 #include "cli/interruption.h"
 
+namespace {
+
+// The heap's next 24 MiB in transparent huge pages. A first touch of a 4 KiB page costs a page
+// fault, about 16 us on the virtual machines VSL is measured on: a warm Mariner turn touched
+// some 500 heap pages, the YD-41 polar 2500, for 5 and 25 ms of kernel time. A 2 MiB huge page
+// is one fault and about 0.1 ms. The kernel gives one only where the whole aligned 2 MiB lies in
+// a region marked MADV_HUGEPAGE (the `madvise` setting of
+// /sys/kernel/mm/transparent_hugepage/enabled, Debian's default) and holds no small page yet, so
+// the heap's free top is moved to the next 2 MiB boundary first (the skipped addresses stay
+// untouched and cost nothing), the heap is grown past the region, and the region advised. Each
+// huge page touched adds up to 2 MiB of resident memory. Where the kernel has no huge pages
+// madvise fails (EINVAL) and the heap keeps small pages: only speed is lost.
+void PrepareHeapPages() {
+  constexpr size_t kHuge = size_t{2} << 20, kRegion = size_t{24} << 20;  // below M_MMAP_THRESHOLD
+  // The main arena's free top chunk ends at the program break (mallinfo2's keepcost is its size);
+  // an allocator that is not glibc's (a sanitizer's) reports none and is left alone.
+  const size_t top_size = mallinfo2().keepcost;
+  if (top_size == 0) return;
+  char* const top = static_cast<char*>(sbrk(0)) - top_size;
+  char* const aligned = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(top) + kHuge - 1) & ~(kHuge - 1));
+  // A block that ends where the 2 MiB region begins, never freed (a chunk is its request plus
+  // 16 bytes of header, here 16-byte aligned), then one that grows the heap past the region.
+  // volatile: the compiler may drop a malloc whose block is not used, and a malloc-free pair.
+  if (aligned - top > 64) {
+    void* volatile skipped = std::malloc(static_cast<size_t>(aligned - top) - 32);
+    (void)skipped;
+  }
+  void* volatile grown = std::malloc(kRegion);
+  std::free(grown);
+  madvise(aligned, kRegion, MADV_HUGEPAGE);  // an error only costs speed
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   // The heap of a short process: blocks up to 32 MiB come from the heap rather than from
   // mappings of their own (glibc maps 128 KiB and more afresh and unmaps it when freed, so
   // every such vector of a run faults its pages in again), freed memory is not handed back to
-  // the system (a run ends in seconds), and the heap grows in steps of 4 MiB.
+  // the system (a run ends in seconds), and the heap grows in steps of 4 MiB. One arena for
+  // every thread: glibc gives each new thread (the parser's large stack, the JIT's and the
+  // sweeps' workers) an arena of its own, a fresh mapping whose pages all fault in again; the
+  // threads' own caches (tcache) keep most allocations off the shared arena's lock.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, 4 << 20);
+  mallopt(M_ARENA_MAX, 1);
+  PrepareHeapPages();
   vsl::cli::InstallSignalHandlers();
   CLI::App app{"VSL: force models of ships and yachts, compiled and solved"};
   app.require_subcommand(1);
