@@ -9,5 +9,5 @@ target_compile_features(vsl_base PUBLIC cxx_std_20)
 target_link_libraries(vsl_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE vsl_io fmt::fmt)
 
 add_executable(base_tests table_test.cc status_test.cc)
-target_link_libraries(base_tests PRIVATE vsl_base Catch2::Catch2WithMain)
+target_link_libraries(base_tests PRIVATE vsl_base fmt::fmt Catch2::Catch2WithMain)
 add_test(NAME base_tests COMMAND base_tests)

@@ -1,6 +1,9 @@
 #include "runtime/base/table.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <ostream>
@@ -19,6 +22,77 @@ bool IsOneOf(const std::string& s, std::initializer_list<const char*> names) {
   for (const char* n : names)
     if (s == n) return true;
   return false;
+}
+
+// The shortest decimal that reads back to the same double, spelt exactly as fmt's "{}" spells it
+// (fixed notation for a first digit at 10^-4 to 10^15, else d.ddde±XX with at least two
+// exponent digits; no ".0" on an integer). fmt's own writer for "{}" took about 500
+// instructions a number, four fifths of them laying out the digits through its general
+// formatting machinery: a time series of 20 columns spent 12 M instructions there. The digits
+// are fmt's, from Jeon's Dragonbox (2020, "Dragonbox: A New Floating-Point Binary-to-Decimal
+// Conversion Algorithm"), which fmt exports; only the layout is done here, and table_test
+// compares it with fmt::format("{}") on a million doubles. `v` is finite and not zero.
+void AppendShortest(double v, std::string* out) {
+  char buf[32];  // at most "-" + 17 digits + "." + "e-308"
+  char* w = buf;
+  if (std::signbit(v)) {
+    *w++ = '-';
+    v = -v;
+  }
+  const auto decimal = fmt::detail::dragonbox::to_decimal(v);
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  char digits[20];
+  int first = 20;  // digits[first, 20) is the significand in decimal
+  for (uint64_t s = decimal.significand;;) {
+    if (s < 10) {
+      digits[--first] = static_cast<char>('0' + s);
+      break;
+    }
+    const unsigned pair = static_cast<unsigned>(s % 100);
+    s /= 100;
+    first -= 2;
+    std::memcpy(digits + first, kPairs + 2 * pair, 2);
+    if (s == 0) break;
+  }
+  const char* d = digits + first;
+  const int n = 20 - first;
+  const int exponent = decimal.exponent + n - 1;  // of the first digit
+  if (exponent < -4 || exponent >= 16) {
+    *w++ = d[0];
+    if (n > 1) {
+      *w++ = '.';
+      std::memcpy(w, d + 1, n - 1);
+      w += n - 1;
+    }
+    *w++ = 'e';
+    *w++ = exponent < 0 ? '-' : '+';
+    const int e = std::abs(exponent);
+    if (e >= 100) *w++ = static_cast<char>('0' + e / 100);
+    std::memcpy(w, kPairs + 2 * (e % 100), 2);
+    w += 2;
+  } else if (exponent < 0) {  // 0.000ddd
+    *w++ = '0';
+    *w++ = '.';
+    std::memset(w, '0', -exponent - 1);
+    w += -exponent - 1;
+    std::memcpy(w, d, n);
+    w += n;
+  } else if (exponent >= n - 1) {  // ddd000
+    std::memcpy(w, d, n);
+    w += n;
+    std::memset(w, '0', exponent - (n - 1));
+    w += exponent - (n - 1);
+  } else {  // dd.ddd
+    std::memcpy(w, d, exponent + 1);
+    w += exponent + 1;
+    *w++ = '.';
+    std::memcpy(w, d + exponent + 1, n - exponent - 1);
+    w += n - exponent - 1;
+  }
+  out->append(buf, w - buf);
 }
 
 std::string CsvHeader(const Table& table) {
@@ -154,8 +228,10 @@ void AppendCsvNumber(double v, const CsvFormat& format, std::string* out) {
   // Formatted in place: a string per cell was a sixth of the cost of writing a long series.
   if (format.digits == CsvFormat::Digits::kSignificant10)
     fmt::format_to(std::back_inserter(*out), "{:.10g}", io::PlainZero(v));
+  else if (v == 0)
+    *out += '0';  // either sign
   else
-    fmt::format_to(std::back_inserter(*out), "{}", io::PlainZero(v));
+    AppendShortest(v, out);
 }
 
 std::string FormatCsvNumber(double v, const CsvFormat& format) {

@@ -1,10 +1,14 @@
 #include "runtime/base/table.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 namespace vsl::base {
 namespace {
@@ -77,6 +81,45 @@ TEST_CASE("No negative zero is written", "[table]") {
   REQUIRE(WriteCsv(t, out, &error));
   CHECK(out.str() == "t_s,psi_deg\n0,0\n");
   CHECK(TableToJson(t)["rows"].dump() == "[[0.0,0.0]]");
+}
+
+// The series writer lays out the shortest digits itself (table.cc says why); every bundled
+// series was written by fmt's "{}" before, and must stay byte for byte what it was.
+TEST_CASE("The shortest CSV number is spelt as fmt's {} spells it", "[table]") {
+  long differing = 0;
+  std::string first;
+  auto check = [&](double v) {
+    if (!std::isfinite(v)) return;
+    const std::string ours = FormatCsvNumber(v, kSeriesCsv), theirs = fmt::format("{}", v == 0 ? 0.0 : v);
+    if (ours != theirs && differing++ == 0) first = theirs + " written as " + ours;
+  };
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 200000; ++i) {
+    const uint64_t bits = rng();
+    double any;
+    std::memcpy(&any, &bits, sizeof any);
+    check(any);                                                          // every exponent
+    check(std::ldexp(unit(rng), static_cast<int>(rng() % 128) - 64));  // the range of results
+    check(std::round(unit(rng) * 1e6) / std::pow(10.0, static_cast<int>(rng() % 24)));  // short decimals
+    check(std::round(unit(rng) * 1e4) * std::pow(10.0, static_cast<int>(rng() % 20)));  // integers
+  }
+  // Where the notation changes (1e-5 | 1e-4, 1e15 | 1e16), the extremes, and their neighbours.
+  for (int k = -324; k <= 308; ++k)
+    for (double m : {1.0, 1.5, 2.5, 9.999999999999998}) {
+      const double x = m * std::pow(10.0, k);
+      for (double y : {x, -x, std::nextafter(x, 0.0), std::nextafter(x, INFINITY)}) check(y);
+    }
+  for (double y : {5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 123456789012345678.0, 0.1, 100.0})
+    check(y);
+  INFO(first);
+  CHECK(differing == 0);
+  CHECK(FormatCsvNumber(-1.526455037728378e-05, kSeriesCsv) == "-1.526455037728378e-05");
+  CHECK(FormatCsvNumber(1e16, kSeriesCsv) == "1e+16");
+  CHECK(FormatCsvNumber(1e15, kSeriesCsv) == "1000000000000000");
+  CHECK(FormatCsvNumber(1e-300, kSeriesCsv) == "1e-300");
+  CHECK(FormatCsvNumber(0.0001, kSeriesCsv) == "0.0001");
+  CHECK(FormatCsvNumber(7.7175, kSeriesCsv) == "7.7175");
 }
 
 TEST_CASE("Each CSV format keeps its own spelling of numbers and NaN", "[table]") {
