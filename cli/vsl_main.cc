@@ -49,9 +49,10 @@ void PrepareHeapPages() {
   madvise(aligned, kRegion, MADV_HUGEPAGE);  // an error only costs speed
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The heap of a short process, set before the static initialisers of the libraries linked in
+// (LLVM's options, ANTLR's grammar: half a megabyte of heap) run: a constructor of priority 101
+// runs before every constructor of default priority in the executable.
+__attribute__((constructor(101))) void SetUpHeap() {
   // The heap of a short process: blocks up to 32 MiB come from the heap rather than from
   // mappings of their own (glibc maps 128 KiB and more afresh and unmaps it when freed, so
   // every such vector of a run faults its pages in again), freed memory is not handed back to
@@ -64,6 +65,11 @@ int main(int argc, char** argv) {
   mallopt(M_TOP_PAD, 4 << 20);
   mallopt(M_ARENA_MAX, 1);
   PrepareHeapPages();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   vsl::cli::InstallSignalHandlers();
   CLI::App app{"VSL: force models of ships and yachts, compiled and solved"};
   app.require_subcommand(1);
