@@ -31,8 +31,10 @@ namespace {
 // madvise fails (EINVAL) and the heap keeps small pages: only speed is lost.
 void PrepareHeapPages() {
   constexpr size_t kHuge = size_t{2} << 20, kRegion = size_t{24} << 20;  // below M_MMAP_THRESHOLD
-  // The main arena's free top chunk ends at the program break (mallinfo2's keepcost is its size);
-  // an allocator that is not glibc's (a sanitizer's) reports none and is left alone.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return;  // a sanitizer's allocator is not glibc's
+#endif
+  // The main arena's free top chunk ends at the program break (mallinfo2's keepcost is its size).
   const size_t top_size = mallinfo2().keepcost;
   if (top_size == 0) return;
   char* const top = static_cast<char*>(sbrk(0)) - top_size;
