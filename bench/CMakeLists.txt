@@ -1,6 +1,6 @@
 # Benchmarks: run by hand (`build/bench/vsl_bench`), never by ctest.
 add_library(vsl_hand_written STATIC hand_written.cc hand_written_mariner.cc)
-# The baseline is compiled at -O2 whatever the build type, as the JIT's pipeline is.
+# The baseline is compiled at -O2 whatever the build type, to be set beside the JIT's optimised code.
 target_compile_options(vsl_hand_written PRIVATE -O2)
 
 add_executable(hand_written_mariner hand_written_mariner_main.cc)

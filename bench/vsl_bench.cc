@@ -153,7 +153,7 @@ int Evaluation() {
   double interp_ns = NsPerCall([&](const double* x, double* o) { interp->Total(x, p.data(), o); }, in, n / 10);
   std::cout << "force evaluation of bench/foil.vsl (median of 7 batches)\n";
   std::cout << fmt::format("  {:<28} {:>9.1f} ns  {:>6.2f}x\n", "hand-written C++ at -O2", hand, 1.0);
-  std::cout << fmt::format("  {:<28} {:>9.1f} ns  {:>6.2f}x   (target: within 1.2x)\n", "JIT (LLVM O2)", jit_ns,
+  std::cout << fmt::format("  {:<28} {:>9.1f} ns  {:>6.2f}x   (target: within 1.2x)\n", "JIT", jit_ns,
                            jit_ns / hand);
   std::cout << fmt::format("  {:<28} {:>9.1f} ns  {:>6.2f}x\n", "interpreter", interp_ns, interp_ns / hand);
 
@@ -209,7 +209,7 @@ int SourceToCallable() {
     std::cout << fmt::format("  {:<28} {:>9.1f} ms\n", "  JIT of all four", Median(jit_all));
   }
   {
-    // VesselOptions::optimize = false (no O2, "none" everywhere) against the default, on a whole
+    // VesselOptions::optimize = false (no IR pass, "none" everywhere) against the default, on a whole
     // yacht: the build, and the total and the Jacobian per evaluation, as ratios.
     auto cc = Make();
     if (!cc->Load({std::string(VSL_SOURCE_DIR) + "/models/yd41.vsl"})) return 1;
@@ -239,11 +239,11 @@ int SourceToCallable() {
           in, 2000);
     }
     std::cout << "\nunoptimised build (VesselOptions::optimize = false) of models/yd41.vsl, median of 5 / 7\n";
-    std::cout << fmt::format("  {:<28} {:>9.1f} ms  {:>9.1f} ms  {:>6.2f}x\n", "build: O2, unoptimised", build[0],
+    std::cout << fmt::format("  {:<28} {:>9.1f} ms  {:>9.1f} ms  {:>6.2f}x\n", "build: default, unoptimised", build[0],
                              build[1], build[1] / build[0]);
-    std::cout << fmt::format("  {:<28} {:>9.0f} ns  {:>9.0f} ns  {:>6.2f}x\n", "total: O2, unoptimised", total_ns[0],
+    std::cout << fmt::format("  {:<28} {:>9.0f} ns  {:>9.0f} ns  {:>6.2f}x\n", "total: default, unoptimised", total_ns[0],
                              total_ns[1], total_ns[1] / total_ns[0]);
-    std::cout << fmt::format("  {:<28} {:>9.0f} ns  {:>9.0f} ns  {:>6.2f}x\n", "Jacobian: O2, unoptimised",
+    std::cout << fmt::format("  {:<28} {:>9.0f} ns  {:>9.0f} ns  {:>6.2f}x\n", "Jacobian: default, unopt.",
                              jacobian_ns[0], jacobian_ns[1], jacobian_ns[1] / jacobian_ns[0]);
   }
 

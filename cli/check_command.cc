@@ -59,7 +59,7 @@ void AddCompileCommand(CLI::App& app, int* status) {
   cmd->add_option("--emit", a->emit, "ast | ir (the expression graph) | llvm (LLVM IR)")
       ->check(CLI::IsMember({"ast", "ir", "llvm"}));
   cmd->add_option("--vessel", a->vessel, "the vessel to compile (default: the first)");
-  cmd->add_flag("--optimized", a->optimized, "with --emit=llvm: the IR after the O2 passes");
+  cmd->add_flag("--optimized", a->optimized, "with --emit=llvm: the IR after the JIT's passes");
   cmd->callback([a, status] {
     auto c = MakeCompilation();
     if (!c->Load({a->file})) {

@@ -248,7 +248,9 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
                                   options.optimize);
     });
   cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, options.keep_optimized_ir ? &cv->ir_ : nullptr,
-                          {true, false, false, false, true}, cache.get(), options.optimize);
+                          {FunctionUse::kInnerLoop, FunctionUse::kPerPoint, FunctionUse::kPerPoint,
+                           FunctionUse::kPerIteration, FunctionUse::kInnerLoop},
+                          cache.get(), options.optimize);
   if (laws.joinable()) laws.join();
   if (!cv->jit_ || (!cv->laws_.empty() && !cv->law_jit_)) {
     diags.Error(desc->range, cv->jit_ ? law_error : error);

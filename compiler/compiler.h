@@ -85,11 +85,11 @@ struct VesselOptions {
   std::vector<std::string> jacobian_params;     // "instance.param", or "*"
   std::map<std::string, ExternBinding> externs;  // runtime functions by name
   bool interpret = false;                        // the interpreter instead of the JIT
-  bool keep_optimized_ir = false;                // keep the O2 IR text (vsl compile --emit=llvm)
-  // False: the JIT skips the O2 pipeline and compiles every entry point at the "none" code
+  bool keep_optimized_ir = false;                // keep the IR after its passes (--emit=llvm)
+  // False: the JIT skips its IR passes and compiles every entry point at the "none" code
   // generation level (Jit::Compile): the same numbers (no fast-math either way, so the same
-  // IEEE operations; compiler_tests compares them bit for bit), the YD-41 built in 0.45x the
-  // time, its total 1.1x and its Jacobian 1.2x slower (vsl_bench compile). For code evaluated
+  // IEEE operations; compiler_tests compares them bit for bit), the YD-41 built in 0.75x the
+  // time, its total 1.6x and its Jacobian 1.3x slower (vsl_bench compile). For code evaluated
   // a few times (the fuzz test's thousand mutated vessels, a one-off eval), not for solves.
   // Its compiled code has cache keys of its own.
   bool optimize = true;
@@ -167,7 +167,7 @@ class CompiledVessel {
   // Total as the native function itself, for callers that evaluate it in an inner loop;
   // null when interpreted.
   NativeFn native_total() const { return interpreted() ? nullptr : native_[static_cast<int>(EntryPoint::kTotal)]; }
-  // LLVM IR after O2 (empty when interpreted).
+  // LLVM IR after the JIT's passes (empty when interpreted).
   const std::string& optimized_ir() const { return ir_; }
   // The unoptimised IR and the expression graph, for `vsl compile --emit`.
   std::string UnoptimizedIr() const;

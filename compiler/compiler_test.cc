@@ -495,7 +495,7 @@ TEST_CASE("a Jacobian restricted to some input columns computes those alone", "[
   }
 }
 
-// VesselOptions::optimize = false (no O2, the "none" code generation level everywhere) gives
+// VesselOptions::optimize = false (no IR pass, the "none" code generation level everywhere) gives
 // the numbers of the optimised build: no fast-math either way, so the same IEEE operations in
 // the same order. Every operation of the language (tests/jit/) and a whole yacht (the YD-41,
 // pchip tables, Hazen's model), all five entry points, the study laws, at random inputs and at
@@ -569,7 +569,7 @@ TEST_CASE("an unoptimised build computes the optimised build's numbers", "[jit]"
     }
   });
   {
-    // And the switch does switch: O2 shortens the YD-41's code, which the unoptimised build keeps
+    // And the switch does switch: the passes shorten the YD-41's code, which the unoptimised build keeps
     // as emitted.
     auto c = Make();
     REQUIRE(c->Load({std::string(VSL_SOURCE_DIR) + "/models/yd41.vsl"}));

@@ -11,25 +11,45 @@
 #include "llvm/ExecutionEngine/Orc/ExecutionUtils.h"
 #include "llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h"
 #include "llvm/ExecutionEngine/Orc/LLJIT.h"
+#include "llvm/IR/IRBuilder.h"
+#include "llvm/IR/Instructions.h"
 #include "llvm/IR/LLVMContext.h"
 #include "llvm/IR/Module.h"
 #include "llvm/IR/Verifier.h"
 #include "llvm/Passes/PassBuilder.h"
+#include "llvm/Support/CommandLine.h"
 #include "llvm/Support/MemoryBuffer.h"
 #include "llvm/Support/TargetSelect.h"
 #include "llvm/Support/raw_ostream.h"
 #include "llvm/Target/TargetMachine.h"
+#include "llvm/Transforms/InstCombine/InstCombine.h"
+#include "llvm/Transforms/Scalar/EarlyCSE.h"
 
 namespace vsl {
 
 
 namespace {
 
+// LLVM's machine-code sinking, at the "less" code generation level, off for the process: on
+// the YD-41's total it took 275 M of the 1.77 G instructions of its code generation, and the
+// code it left was slower, not faster (callgrind, warm `vpp_jib`: the total's 28 895
+// evaluations 481 M instructions with it, 418 M without). A vessel's functions are
+// straight-line code whose only branches are the hypot guards; moving arithmetic into those
+// blocks gains nothing. LLVM offers no switch but its option; absent (another LLVM), it is
+// left alone.
+void DisableMachineSinking() {
+  auto& options = llvm::cl::getRegisteredOptions();
+  auto it = options.find("disable-machine-sink");
+  if (it != options.end())
+    if (auto* disable = dynamic_cast<llvm::cl::opt<bool>*>(it->second)) disable->setValue(true);
+}
+
 void InitializeOnce() {
   static std::once_flag once;
   std::call_once(once, [] {
     llvm::InitializeNativeTarget();
     llvm::InitializeNativeTargetAsmPrinter();
+    DisableMachineSinking();
   });
 }
 
@@ -40,26 +60,74 @@ std::string ErrorText(llvm::Error e) {
   return os.str();
 }
 
-void Optimize(llvm::Module& m, llvm::TargetMachine* tm) {
+// The IR passes a function gets before code generation, by its use. The graph the code is
+// emitted from is already folded and shared (graph.h): what is left for LLVM is to fold the
+// emitter's own patterns (a comparison made a double and tested again, x * 1, a chain of
+// selects) and the common subexpressions that folding exposes. InstCombine and early CSE do
+// that. On the YD-41 (callgrind, `vpp_jib`) the O1 and O2 pipelines made no faster code: the
+// warm run's 28 895 totals took 418.2 M instructions after O2 or O1, 418.6 M after these two,
+// its 7077 Jacobians 302.8 M after O1, 302.4 M after these two; the Jacobian's passes and code
+// generation cost 1.16 G instructions with O2, 0.97 G with O1, 0.53 G with these two, the
+// total's 1.24 G, 1.18 G and 0.97 G. Code run once per solved point (FunctionUse::kPerPoint)
+// gets no pass: 0.21 G instructions to compile each of the YD-41's breakdowns against 0.54 G
+// with O2, for 8 M more in a warm run (0.5 %).
+constexpr const char* kPasses = "instcombine,early-cse";
+
+void RunPasses(llvm::Module& m, llvm::TargetMachine* tm, const std::vector<std::string>& names) {
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
   llvm::CGSCCAnalysisManager cgam;
   llvm::ModuleAnalysisManager mam;
-  // Force functions are straight-line scalar code: no loops to vectorise or unroll, and the SLP
-  // vectoriser costs more compile time than it saves at run time (bench/vsl_bench).
-  llvm::PipelineTuningOptions tuning;
-  tuning.LoopVectorization = false;
-  tuning.SLPVectorization = false;
-  tuning.LoopUnrolling = false;
-  tuning.LoopInterleaving = false;
-  llvm::PassBuilder pb(tm, tuning);
+  llvm::PassBuilder pb(tm);
   pb.registerModuleAnalyses(mam);
   pb.registerCGSCCAnalyses(cgam);
   pb.registerFunctionAnalyses(fam);
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
-  llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
-  mpm.run(m, mam);
+  llvm::FunctionPassManager fpm;
+  fpm.addPass(llvm::InstCombinePass());
+  fpm.addPass(llvm::EarlyCSEPass());
+  for (const auto& name : names)
+    if (llvm::Function* f = m.getFunction(name)) fpm.run(*f, fam);
+}
+
+// The passes and the functions they run on, for the cache key.
+std::string PassesKey(const std::vector<std::string>& names) {
+  std::string key = "passes ";
+  key += kPasses;
+  key += " on";
+  for (const auto& name : names) key.append(" ").append(name);
+  return key;
+}
+
+// Keeps a function compiled at the "none" level within LLVM's fast instruction selector
+// (FastISel), which gives a whole basic block to SelectionDAG from the first instruction it
+// cannot select, and the blocks of a vessel's functions are long: InstCombine turns a nested
+// test (`if a then (if b then x else 0) else 0`) into `select i1 a, i1 b, i1 false`, a select
+// of i1 that FastISel does not take. The YD-41's Jacobian has five of them; with them its
+// code generation took 3.43 G instructions, without them 1.16 G (callgrind; SelectionDAG's
+// list scheduler is quadratic in a block). Each becomes the `and` or `or` it stands for: the
+// same bit, since nothing in this code is poison (no fast-math flags, no integer arithmetic
+// that could overflow), which is the only case where the select and the `and` differ.
+void KeepFastISelFriendly(llvm::Function& f) {
+  std::vector<llvm::SelectInst*> selects;
+  for (auto& block : f)
+    for (auto& inst : block)
+      if (auto* sel = llvm::dyn_cast<llvm::SelectInst>(&inst); sel && sel->getType()->isIntegerTy(1))
+        selects.push_back(sel);
+  for (llvm::SelectInst* sel : selects) {
+    llvm::IRBuilder<> b(sel);
+    llvm::Value* c = sel->getCondition();
+    llvm::Value* t = sel->getTrueValue();
+    llvm::Value* e = sel->getFalseValue();
+    auto* tc = llvm::dyn_cast<llvm::ConstantInt>(t);
+    auto* ec = llvm::dyn_cast<llvm::ConstantInt>(e);
+    llvm::Value* r = ec && ec->isZero()  ? b.CreateAnd(c, t)
+                     : tc && tc->isOne() ? b.CreateOr(c, e)
+                                         : b.CreateOr(b.CreateAnd(c, t), b.CreateAnd(b.CreateNot(c), e));
+    sel->replaceAllUsesWith(r);
+    sel->eraseFromParent();
+  }
 }
 
 }  // namespace
@@ -69,8 +137,8 @@ namespace {
 // One group of functions compiled by its own LLJIT at one code generation level.
 struct Group {
   std::vector<FunctionSpec> specs;
+  std::vector<std::string> passes;  // the functions that get RunPasses
   llvm::CodeGenOpt::Level level;
-  bool optimize = true;  // the O2 pipeline before code generation
   std::unique_ptr<llvm::ObjectCache> store;  // declared first: it outlives the JIT's compiler
   std::unique_ptr<llvm::orc::LLJIT> jit;
   std::vector<std::pair<std::string, NativeFn>> functions;
@@ -118,7 +186,7 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
   if (cache && !keep_ir) {
     key = ObjectCodeCache::Key({"vsl object code", cache->salt(), LLVM_VERSION_STRING, (*tm)->getTargetTriple().str(),
                                 jtmb->getCPU(), jtmb->getFeatures().getString(),
-                                std::to_string(static_cast<int>(g->level)) + (g->optimize ? "" : " unoptimized"),
+                                std::to_string(static_cast<int>(g->level)), PassesKey(g->passes),
                                 ModuleKeyText(graph, g->specs, has_context)});
     if (auto object = cache->Load(key)) cached = llvm::MemoryBuffer::getMemBufferCopy(*object, key);
     if (!cached) store = std::make_unique<StoreInCache>(*cache);
@@ -153,7 +221,9 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
     return;
   }
   if (!cached) {
-    if (g->optimize) Optimize(*m, tm->get());
+    RunPasses(*m, tm->get(), g->passes);
+    if (g->level == llvm::CodeGenOpt::None)
+      for (auto& f : *m) KeepFastISelFriendly(f);
     if (keep_ir) g->ir = ModuleText(*m);
   }
 
@@ -215,21 +285,26 @@ struct Jit::Groups {
 
 std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<FunctionSpec>& functions,
                                   const std::vector<ExternBinding>& externs, std::string* error,
-                                  std::string* optimized_ir, const std::vector<bool>& hot,
+                                  std::string* optimized_ir, const std::vector<FunctionUse>& uses,
                                   const ObjectCodeCache* cache, bool optimize) {
   InitializeOnce();
-  // Hot functions (evaluated in the solvers' inner loops) get the "less" code generation
-  // level, the others "none": instruction selection and scheduling of the long basic blocks of
-  // a Jacobian dominate the build, and "none" makes them about three times faster to compile
-  // for about 25 % slower code (bench/vsl_bench). The groups compile on threads of their own.
-  // Unoptimised, both groups skip O2 and take "none".
+  // Code run in the solvers' inner loops gets the "less" code generation level, the rest
+  // "none" (FastISel and the fast register allocator): instruction selection and register
+  // allocation of the long basic blocks of a Jacobian dominate the build, and "less" made the
+  // YD-41's Jacobian 27 % faster to run for 4.8x its code generation (2.54 G instructions
+  // against 0.53 G, callgrind). The two groups compile on threads of their own; with the
+  // passes chosen by use (RunPasses) the YD-41's two take about the same time (0.97 G and
+  // 0.94 G instructions). Unoptimised, every function skips the passes and takes "none".
   auto groups = std::make_unique<Groups>();
   groups->groups.resize(2);
   groups->groups[0].level = optimize ? llvm::CodeGenOpt::Less : llvm::CodeGenOpt::None;
   groups->groups[1].level = llvm::CodeGenOpt::None;
-  for (auto& g : groups->groups) g.optimize = optimize;
-  for (size_t i = 0; i < functions.size(); ++i)
-    groups->groups[(hot.empty() || hot[i]) ? 0 : 1].specs.push_back(functions[i]);
+  for (size_t i = 0; i < functions.size(); ++i) {
+    const FunctionUse use = uses.empty() ? FunctionUse::kInnerLoop : uses[i];
+    Group& g = groups->groups[use == FunctionUse::kInnerLoop ? 0 : 1];
+    g.specs.push_back(functions[i]);
+    if (optimize && use != FunctionUse::kPerPoint) g.passes.push_back(functions[i].name);
+  }
   std::vector<std::thread> threads;
   for (auto& g : groups->groups)
     if (!g.specs.empty())
