@@ -495,6 +495,57 @@ TEST_CASE("a Jacobian restricted to some input columns computes those alone", "[
   }
 }
 
+// A nested test's derivative is a select of a select, which InstCombine makes a select of i1
+// (`select i1 a, i1 b, i1 false`): the fast instruction selector of the "none" level passes on
+// it and hands the rest of the block to SelectionDAG, so the JIT rewrites it as the `and` it
+// stands for (KeepFastISelFriendly in jit.cc). The Jacobian (compiled at "none") must then
+// hold no select of i1 while the total (at "less", where it is left) still does, and give the
+// interpreter's numbers bit for bit in every combination of the two tests, NaN included.
+TEST_CASE("a select of i1 is rewritten for the fast instruction selector, numbers unchanged", "[jit]") {
+  auto c = Make();
+  const fs::path file = WriteSource(
+      "vsl_nested_test", "nested.vsl",
+      "module N { state u: m/s; state v: m/s;\n"
+      "  force in A = [(if u > 0 m/s then (if v < 1 m/s then u * v * 1 N*s^2/m^2 else 0 N) else 0 N), 0 N, 0 N]; }\n"
+      "vessel V { use N; }\n");
+  REQUIRE(c->Load({file.string()}));
+  vsl::VesselOptions o, interp;
+  o.keep_optimized_ir = true;
+  interp.interpret = true;
+  auto v = vsl::CompiledVessel::Build(*c, "V", o);
+  auto oracle = vsl::CompiledVessel::Build(*c, "V", interp);
+  REQUIRE(v);
+  REQUIRE(oracle);
+  const std::string& ir = v->optimized_ir();
+  auto body = [&ir](const std::string& name) {
+    const size_t at = ir.find("define void @" + name);
+    REQUIRE(at != std::string::npos);
+    return ir.substr(at, ir.find("\n}", at) - at);
+  };
+  const std::regex select_of_i1(R"(select i1 %[^,]+, i1 )");
+  CHECK(std::regex_search(body("vsl_total"), select_of_i1));
+  CHECK_FALSE(std::regex_search(body("vsl_jacobian"), select_of_i1));
+  const auto& f = v->functions();
+  const double values[] = {-1.0, -0.0, 0.0, 0.5, 1.0, 2.0, std::nan(""), HUGE_VAL};
+  int nonzero = 0;
+  for (double u : values)
+    for (double w : values) {
+      std::vector<double> in(f.inputs.size(), 0.0);
+      in[f.FindInput("u")] = u;
+      in[f.FindInput("v")] = w;
+      const size_t n = 6 * static_cast<size_t>(f.jacobian_cols());
+      std::vector<double> a(n, -7.0), b(n, -7.0);
+      v->Jacobian(in.data(), f.param_values.data(), a.data());
+      oracle->Jacobian(in.data(), f.param_values.data(), b.data());
+      for (size_t k = 0; k < n; ++k) {
+        INFO("u " << u << ", v " << w << ", entry " << k);
+        CHECK((std::isnan(b[k]) ? std::isnan(a[k]) : a[k] == b[k]));
+        nonzero += std::isfinite(a[k]) && a[k] != 0.0;
+      }
+    }
+  CHECK(nonzero > 0);
+}
+
 // VesselOptions::optimize = false (no IR pass, the "none" code generation level everywhere) gives
 // the numbers of the optimised build: no fast-math either way, so the same IEEE operations in
 // the same order. Every operation of the language (tests/jit/) and a whole yacht (the YD-41,

@@ -31,7 +31,7 @@ namespace vsl {
 namespace {
 
 // LLVM's machine-code sinking, at the "less" code generation level, off for the process: on
-// the YD-41's total it took 275 M of the 1.77 G instructions of its code generation, and the
+// the YD-41's total it took 275 M of the 1.47 G instructions of its code generation, and the
 // code it left was slower, not faster (callgrind, warm `vpp_jib`: the total's 28 895
 // evaluations 481 M instructions with it, 418 M without). A vessel's functions are
 // straight-line code whose only branches are the hypot guards; moving arithmetic into those
@@ -105,7 +105,7 @@ std::string PassesKey(const std::vector<std::string>& names) {
 // cannot select, and the blocks of a vessel's functions are long: InstCombine turns a nested
 // test (`if a then (if b then x else 0) else 0`) into `select i1 a, i1 b, i1 false`, a select
 // of i1 that FastISel does not take. The YD-41's Jacobian has five of them; with them its
-// code generation took 3.43 G instructions, without them 1.16 G (callgrind; SelectionDAG's
+// build took 3.43 G instructions, without them 1.16 G (callgrind, after O2; SelectionDAG's
 // list scheduler is quadratic in a block). Each becomes the `and` or `or` it stands for: the
 // same bit, since nothing in this code is poison (no fast-math flags, no integer arithmetic
 // that could overflow), which is the only case where the select and the `and` differ.
