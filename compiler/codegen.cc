@@ -271,6 +271,11 @@ std::string ModuleKeyText(const Graph& graph, const std::vector<FunctionSpec>& f
   for (bool c : has_context) put(c);
   for (const auto& f : functions) {
     put_text(f.name);
+    put(!f.key_text.empty());
+    if (!f.key_text.empty()) {
+      put_text(f.key_text);
+      continue;
+    }
     put(f.roots.size());
     for (int r : f.roots) put(r);
     std::vector<int> cone = graph.Cone(f.roots);

@@ -23,6 +23,10 @@ namespace vsl {
 struct FunctionSpec {
   std::string name;
   std::vector<int> roots;
+  // When not empty, stands for the roots and their cone in ModuleKeyText: a text that
+  // determines them (VesselGraph::DerivativeKeyText for the Jacobian's), so that the cache can
+  // be asked before the roots exist (Jit::Compile's only_from_cache).
+  std::string key_text;
 };
 
 // Runtime function i of the graph is called as the symbol ExternFunctionSymbol(i), with the
@@ -41,7 +45,8 @@ std::string ExternContextSymbol(int index);
 // nodes of its cone, and has_context. Two calls with equal texts emit the same module, so
 // the compiled-code cache keys on this instead of on the module's printed IR (printing a
 // vessel's IR cost a tenth of a warm YD-41 polar), and a hit needs no IR at all. Whatever
-// EmitModule comes to read must be added here.
+// EmitModule comes to read must be added here. A function with a key_text is keyed by it
+// instead of by its roots' cone.
 std::string ModuleKeyText(const Graph& graph, const std::vector<FunctionSpec>& functions,
                           const std::vector<bool>& has_context);
 

@@ -163,7 +163,7 @@ void Compilation::CheckLaws() {
     if (exprs.empty()) continue;
     VesselFunctions f;
     VesselGraph g;
-    if (!BuildVesselFunctions(program_, *v, {}, &f, &g, diags_)) continue;
+    if (!BuildVesselGraph(program_, *v, {}, &f, &g, diags_)) continue;  // the inputs, no Jacobian
     auto laws = std::make_unique<StudyLaws>();
     std::vector<std::pair<std::string, Dimension>> names;
     for (const auto& in : f.inputs) {
@@ -193,7 +193,9 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
   auto cv = std::unique_ptr<CompiledVessel>(new CompiledVessel());
   cv->desc_ = desc;
   cv->g_ = std::make_unique<VesselGraph>();
-  if (!BuildVesselFunctions(c.program(), *desc, options.jacobian_params, &cv->f_, cv->g_.get(), diags)) return nullptr;
+  // The Jacobian's columns are not made here: a run whose code comes from the cache never
+  // reads them (MakeJacobian).
+  if (!BuildVesselGraph(c.program(), *desc, options.jacobian_params, &cv->f_, cv->g_.get(), diags)) return nullptr;
   const Graph& g = cv->g_->graph;
   for (const auto& e : g.externs()) {
     auto it = options.externs.find(e.name);
@@ -205,23 +207,34 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
     cv->externs_.push_back(it->second);
   }
   const VesselFunctions& f = cv->f_;
-  cv->jacobian_roots_ = cv->g_->jacobian;
-  if (options.jacobian_inputs) {
-    const int nan = cv->g_->graph.Const(std::numeric_limits<double>::quiet_NaN());
-    const size_t cols = static_cast<size_t>(f.jacobian_cols());
+  // The input columns of the Jacobian entry point (the others hold NaN) and of the partials.
+  cv->in_jacobian_.assign(f.inputs.size(), !options.jacobian_inputs);
+  if (options.jacobian_inputs)
     for (size_t slot = 0; slot < f.inputs.size(); ++slot)
-      if (std::find(options.jacobian_inputs->begin(), options.jacobian_inputs->end(), f.inputs[slot].name) ==
-          options.jacobian_inputs->end())
-        for (size_t row = 0; row < 6; ++row) cv->jacobian_roots_[row * cols + slot] = nan;
-  }
-  // The partials are the Jacobian's own roots for those columns: the same expressions.
-  const int zero = cv->g_->graph.Const(0);
+      cv->in_jacobian_[slot] = std::find(options.jacobian_inputs->begin(), options.jacobian_inputs->end(),
+                                         f.inputs[slot].name) != options.jacobian_inputs->end();
+  for (const auto& input : options.partial_inputs) cv->partial_slots_.push_back(f.FindInput(input));
   cv->partial_columns_ = static_cast<int>(options.partial_inputs.size());
-  cv->partial_roots_.assign(6 * options.partial_inputs.size(), zero);
-  for (size_t c = 0; c < options.partial_inputs.size(); ++c)
-    if (int slot = f.FindInput(options.partial_inputs[c]); slot >= 0)
-      for (int row = 0; row < 6; ++row)
-        cv->partial_roots_[row * options.partial_inputs.size() + c] = cv->g_->jacobian[row * f.jacobian_cols() + slot];
+  for (size_t slot = 0; slot < f.inputs.size(); ++slot)
+    if (cv->in_jacobian_[slot] || std::find(cv->partial_slots_.begin(), cv->partial_slots_.end(),
+                                            static_cast<int>(slot)) != cv->partial_slots_.end())
+      cv->derivative_slots_.push_back(static_cast<int>(slot));
+  const bool use_cache = !options.interpret && !options.keep_optimized_ir && !c.options().code_cache.empty();
+  if (use_cache) {
+    // What the two entry points made of derivatives are keyed on in the cache: the graph
+    // before differentiation, the columns, and which of them each entry point returns.
+    const std::string derivatives = cv->g_->DerivativeKeyText(f, cv->derivative_slots_);
+    auto put = [](std::string* text, int v) { text->append(reinterpret_cast<const char*>(&v), sizeof v); };
+    cv->jacobian_key_ = derivatives + " jacobian";
+    for (bool in : cv->in_jacobian_) put(&cv->jacobian_key_, in);
+    // No partials: no derivative in the hot group, whose key is then its cones alone.
+    if (!cv->partial_slots_.empty()) {
+      cv->partials_key_ = derivatives + " partials";
+      for (int slot : cv->partial_slots_) put(&cv->partials_key_, slot);
+    }
+  } else {
+    cv->MakeJacobian();
+  }
   std::vector<FunctionSpec> specs = cv->Specs();
   if (!cv->ImportLaws(c, options)) return nullptr;
   if (options.interpret) {
@@ -247,8 +260,17 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
       cv->law_jit_ = Jit::Compile(*cv->law_graph_, cv->LawSpecs(), cv->law_externs_, &law_error, nullptr, {}, cache.get(),
                                   options.optimize);
     });
-  cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, options.keep_optimized_ir ? &cv->ir_ : nullptr,
-                          {true, false, false, false, true}, cache.get(), options.optimize);
+  const std::vector<bool> hot = {true, false, false, false, true};
+  // First from the cache alone, keyed without the Jacobian's columns; only if some code is not
+  // there are the columns made (the vessel's own graph: the laws' thread does not read it).
+  if (use_cache)
+    cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, nullptr, hot, cache.get(), options.optimize, true);
+  if (!cv->jit_ && error.empty()) {
+    cv->MakeJacobian();
+    specs = cv->Specs();
+    cv->jit_ = Jit::Compile(g, specs, cv->externs_, &error, options.keep_optimized_ir ? &cv->ir_ : nullptr, hot,
+                            cache.get(), options.optimize);
+  }
   if (laws.joinable()) laws.join();
   if (!cv->jit_ || (!cv->laws_.empty() && !cv->law_jit_)) {
     diags.Error(desc->range, cv->jit_ ? law_error : error);
@@ -337,11 +359,30 @@ bool CompiledVessel::from_cache() const {
 }
 
 std::vector<FunctionSpec> CompiledVessel::Specs() const {
-  return {{"vsl_total", g_->total},
-          {"vsl_per_instance", g_->per_instance},
-          {"vsl_reports", g_->report_roots},
-          {"vsl_jacobian", jacobian_roots_},
-          {"vsl_partials", partial_roots_}};
+  return {{"vsl_total", g_->total, ""},
+          {"vsl_per_instance", g_->per_instance, ""},
+          {"vsl_reports", g_->report_roots, ""},
+          {"vsl_jacobian", jacobian_roots_, jacobian_key_},
+          {"vsl_partials", partial_roots_, partials_key_}};
+}
+
+void CompiledVessel::MakeJacobian() const {
+  std::call_once(jacobian_made_, [this] {
+    g_->Differentiate(f_, derivative_slots_);
+    const size_t cols = static_cast<size_t>(f_.jacobian_cols());
+    jacobian_roots_ = g_->jacobian;
+    const int nan = g_->graph.Const(std::numeric_limits<double>::quiet_NaN());
+    for (size_t slot = 0; slot < f_.inputs.size(); ++slot)
+      if (!in_jacobian_[slot])
+        for (size_t row = 0; row < 6; ++row) jacobian_roots_[row * cols + slot] = nan;
+    // The partials are the Jacobian's own roots for those columns: the same expressions.
+    const int zero = g_->graph.Const(0);
+    const size_t n = partial_slots_.size();
+    partial_roots_.assign(6 * n, zero);
+    for (size_t c = 0; c < n; ++c)
+      if (int slot = partial_slots_[c]; slot >= 0)
+        for (size_t row = 0; row < 6; ++row) partial_roots_[row * n + c] = g_->jacobian[row * cols + slot];
+  });
 }
 
 void CompiledVessel::Interpret(EntryPoint which, const double* in, const double* p, double* out) const {
@@ -349,6 +390,7 @@ void CompiledVessel::Interpret(EntryPoint which, const double* in, const double*
 }
 
 std::string CompiledVessel::UnoptimizedIr() const {
+  MakeJacobian();
   llvm::LLVMContext ctx;
   auto m = EmitModule(ctx, g_->graph, Specs(), HasContext(externs_));
   return ModuleText(*m);

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -192,8 +193,17 @@ class CompiledVessel {
   std::vector<std::unique_ptr<Interpreter>> interpreters_;
   std::unique_ptr<Jit> jit_;
   NativeFn native_[kEntryPoints] = {nullptr, nullptr, nullptr, nullptr, nullptr};
-  std::vector<int> jacobian_roots_;  // g_->jacobian, NaN in the input columns not asked for
-  std::vector<int> partial_roots_;
+  // The Jacobian's columns, made when code must be compiled (or interpreted, or printed), not
+  // when it is loaded from the cache; Specs() keys both entry points by what determines them
+  // (jacobian_key_, partials_key_), so that the cache is asked before they exist.
+  void MakeJacobian() const;
+  mutable std::once_flag jacobian_made_;
+  std::vector<bool> in_jacobian_;      // by input slot: a column of the Jacobian entry point
+  std::vector<int> partial_slots_;     // by partial column: its input slot (-1: the vessel has none)
+  std::vector<int> derivative_slots_;  // the input columns differentiated, ascending
+  std::string jacobian_key_, partials_key_;
+  mutable std::vector<int> jacobian_roots_;  // g_->jacobian, NaN in the input columns not asked for
+  mutable std::vector<int> partial_roots_;
   int partial_columns_ = 0;
   std::string ir_;
   // The laws: their own graph over the inputs and t (laws read no parameter), roots, code.

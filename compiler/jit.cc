@@ -2,6 +2,7 @@
 
 #include "compiler/object_cache.h"
 
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -71,6 +72,8 @@ struct Group {
   std::vector<FunctionSpec> specs;
   llvm::CodeGenOpt::Level level;
   bool optimize = true;  // the O2 pipeline before code generation
+  std::string key;                              // in the cache; empty: no cache
+  std::unique_ptr<llvm::MemoryBuffer> cached;   // the object code the cache had under key
   std::unique_ptr<llvm::ObjectCache> store;  // declared first: it outlives the JIT's compiler
   std::unique_ptr<llvm::orc::LLJIT> jit;
   std::vector<std::pair<std::string, NativeFn>> functions;
@@ -93,43 +96,107 @@ class StoreInCache : public llvm::ObjectCache {
   const ObjectCodeCache& cache_;
 };
 
-void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs, bool keep_ir,
-                  const ObjectCodeCache* cache, Group* g) {
+// The compiler of the group's LLJIT, which makes its target machine when it is first given a
+// module: a group loaded from the cache is given none, and making a target machine (LLVM's
+// tables for this CPU) was a cost of every warm run.
+class LazyCompiler : public llvm::orc::IRCompileLayer::IRCompiler {
+ public:
+  LazyCompiler(llvm::orc::JITTargetMachineBuilder jtmb, llvm::ObjectCache* store)
+      : IRCompiler(llvm::orc::irManglingOptionsFromTargetOptions(jtmb.getOptions())),
+        jtmb_(std::move(jtmb)), store_(store) {}
+  llvm::Expected<std::unique_ptr<llvm::MemoryBuffer>> operator()(llvm::Module& m) override {
+    if (!compiler_) {
+      auto machine = jtmb_.createTargetMachine();
+      if (!machine) return machine.takeError();
+      compiler_ = std::make_unique<llvm::orc::TMOwningSimpleCompiler>(std::move(*machine), store_);
+    }
+    return (*compiler_)(m);
+  }
+
+ private:
+  llvm::orc::JITTargetMachineBuilder jtmb_;
+  llvm::ObjectCache* store_;
+  std::unique_ptr<llvm::orc::TMOwningSimpleCompiler> compiler_;
+};
+
+// The machine this process runs on, at a code generation level.
+llvm::Expected<llvm::orc::JITTargetMachineBuilder> HostMachine(llvm::CodeGenOpt::Level level) {
   auto jtmb = llvm::orc::JITTargetMachineBuilder::detectHost();
+  if (!jtmb) return jtmb.takeError();
+  jtmb->setCodeGenOptLevel(level);
+  // Position-independent code reaches the runtime functions' context symbols through a
+  // global offset table, wherever in the address space the runtime put them.
+  jtmb->setRelocationModel(llvm::Reloc::PIC_);
+  return jtmb;
+}
+
+// The data layout of a machine, made once per process for each (triple, CPU, features): a
+// group loaded from the cache needs it and no target machine otherwise.
+llvm::Expected<llvm::DataLayout> LayoutOf(const llvm::orc::JITTargetMachineBuilder& jtmb) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> layouts;
+  const std::string id = jtmb.getTargetTriple().str() + " " + jtmb.getCPU() + " " + jtmb.getFeatures().getString();
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = layouts.find(id);
+  if (it == layouts.end()) {
+    auto dl = llvm::orc::JITTargetMachineBuilder(jtmb).getDefaultDataLayoutForTarget();
+    if (!dl) return dl.takeError();
+    it = layouts.emplace(id, dl->getStringRepresentation()).first;
+  }
+  return llvm::DataLayout(it->second);
+}
+
+std::string GroupKey(const ObjectCodeCache& cache, const llvm::orc::JITTargetMachineBuilder& jtmb, const Group& g,
+                     const Graph& graph, const std::vector<bool>& has_context) {
+  // The target machine's triple is the builder's.
+  return ObjectCodeCache::Key({"vsl object code", cache.salt(), LLVM_VERSION_STRING, jtmb.getTargetTriple().str(),
+                               jtmb.getCPU(), jtmb.getFeatures().getString(),
+                               std::to_string(static_cast<int>(g.level)) + (g.optimize ? "" : " unoptimized"),
+                               ModuleKeyText(graph, g.specs, has_context)});
+}
+
+// g->key and g->cached, when there is a cache: before any IR is made, so that a hit skips the
+// IR, O2 and code generation. (The optimised IR of `vsl compile --emit=llvm` needs the
+// optimiser, so it bypasses the cache.)
+void AskCache(const Graph& graph, const std::vector<bool>& has_context, const ObjectCodeCache& cache, Group* g) {
+  auto jtmb = HostMachine(g->level);
   if (!jtmb) {
     g->error = "LLVM cannot describe this machine: " + ErrorText(jtmb.takeError());
     return;
   }
-  jtmb->setCodeGenOptLevel(g->level);
-  // Position-independent code reaches the runtime functions' context symbols through a
-  // global offset table, wherever in the address space the runtime put them.
-  jtmb->setRelocationModel(llvm::Reloc::PIC_);
-  auto tm = jtmb->createTargetMachine();
-  if (!tm) {
-    g->error = "LLVM has no code generator for this machine: " + ErrorText(tm.takeError());
+  g->key = GroupKey(cache, *jtmb, *g, graph, has_context);
+  if (auto object = cache.Load(g->key)) g->cached = llvm::MemoryBuffer::getMemBufferCopy(*object, g->key);
+}
+
+void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs, bool keep_ir,
+                  const ObjectCodeCache* cache, Group* g) {
+  auto jtmb = HostMachine(g->level);
+  if (!jtmb) {
+    g->error = "LLVM cannot describe this machine: " + ErrorText(jtmb.takeError());
     return;
   }
-  // The cache is asked before any IR is made: a hit skips the IR, O2 and code generation.
-  // (The optimised IR of `vsl compile --emit=llvm` needs the optimiser, so it bypasses it.)
   const std::vector<bool> has_context = HasContext(externs);
-  std::string key;
-  std::unique_ptr<llvm::MemoryBuffer> cached;
   std::unique_ptr<StoreInCache> store;
-  if (cache && !keep_ir) {
-    key = ObjectCodeCache::Key({"vsl object code", cache->salt(), LLVM_VERSION_STRING, (*tm)->getTargetTriple().str(),
-                                jtmb->getCPU(), jtmb->getFeatures().getString(),
-                                std::to_string(static_cast<int>(g->level)) + (g->optimize ? "" : " unoptimized"),
-                                ModuleKeyText(graph, g->specs, has_context)});
-    if (auto object = cache->Load(key)) cached = llvm::MemoryBuffer::getMemBufferCopy(*object, key);
-    if (!cached) store = std::make_unique<StoreInCache>(*cache);
+  if (cache && !keep_ir && g->key.empty()) {
+    AskCache(graph, has_context, *cache, g);
+    if (!g->error.empty()) return;
   }
+  const bool cached = g->cached != nullptr;
+  if (!cached && !g->key.empty()) store = std::make_unique<StoreInCache>(*cache);
   auto ctx = std::make_unique<llvm::LLVMContext>();
   std::unique_ptr<llvm::Module> m;
+  std::unique_ptr<llvm::TargetMachine> tm;
   if (!cached) {
+    auto made = jtmb->createTargetMachine();
+    if (!made) {
+      g->error = "LLVM has no code generator for this machine: " + ErrorText(made.takeError());
+      return;
+    }
+    tm = std::move(*made);
     m = EmitModule(*ctx, graph, g->specs, has_context);
-    m->setTargetTriple((*tm)->getTargetTriple().str());
-    m->setDataLayout((*tm)->createDataLayout());
-    if (!key.empty()) m->setModuleIdentifier(key);
+    m->setTargetTriple(tm->getTargetTriple().str());
+    m->setDataLayout(tm->createDataLayout());
+    if (!g->key.empty()) m->setModuleIdentifier(g->key);
     std::string verify;
     llvm::raw_string_ostream vos(verify);
     if (llvm::verifyModule(*m, &vos)) {
@@ -137,15 +204,19 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
       return;
     }
   }
+  auto layout = tm ? llvm::Expected<llvm::DataLayout>(tm->createDataLayout()) : LayoutOf(*jtmb);
+  if (!layout) {
+    g->error = "LLVM has no code generator for this machine: " + ErrorText(layout.takeError());
+    return;
+  }
   // One compiler whether or not there is a cache, so that the code is the same either way.
   llvm::orc::LLJITBuilder builder;
   builder.setJITTargetMachineBuilder(*jtmb);
+  builder.setDataLayout(*layout);
   builder.setCompileFunctionCreator(
         [cache_store = store.get()](llvm::orc::JITTargetMachineBuilder jtmb)
             -> llvm::Expected<std::unique_ptr<llvm::orc::IRCompileLayer::IRCompiler>> {
-          auto machine = jtmb.createTargetMachine();
-          if (!machine) return machine.takeError();
-          return std::make_unique<llvm::orc::TMOwningSimpleCompiler>(std::move(*machine), cache_store);
+          return std::make_unique<LazyCompiler>(std::move(jtmb), cache_store);
         });
   auto lljit = builder.create();
   if (!lljit) {
@@ -153,7 +224,7 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
     return;
   }
   if (!cached) {
-    if (g->optimize) Optimize(*m, tm->get());
+    if (g->optimize) Optimize(*m, tm.get());
     if (keep_ir) g->ir = ModuleText(*m);
   }
 
@@ -187,7 +258,7 @@ void CompileGroup(const Graph& graph, const std::vector<ExternBinding>& externs,
   }
   if (cached) {
     g->from_cache = true;
-    if (auto err = (*lljit)->addObjectFile(std::move(cached))) {
+    if (auto err = (*lljit)->addObjectFile(std::move(g->cached))) {
       g->error = "adding the cached object code to the JIT failed: " + ErrorText(std::move(err));
       return;
     }
@@ -216,7 +287,7 @@ struct Jit::Groups {
 std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<FunctionSpec>& functions,
                                   const std::vector<ExternBinding>& externs, std::string* error,
                                   std::string* optimized_ir, const std::vector<bool>& hot,
-                                  const ObjectCodeCache* cache, bool optimize) {
+                                  const ObjectCodeCache* cache, bool optimize, bool only_from_cache) {
   InitializeOnce();
   // Hot functions (evaluated in the solvers' inner loops) get the "less" code generation
   // level, the others "none": instruction selection and scheduling of the long basic blocks of
@@ -230,6 +301,21 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
   for (auto& g : groups->groups) g.optimize = optimize;
   for (size_t i = 0; i < functions.size(); ++i)
     groups->groups[(hot.empty() || hot[i]) ? 0 : 1].specs.push_back(functions[i]);
+  if (only_from_cache) {
+    // Every group from the cache, or nothing: the caller has yet to make the roots of the
+    // functions keyed by their key_text.
+    if (!cache || optimized_ir) return nullptr;
+    const std::vector<bool> has_context = HasContext(externs);
+    for (auto& g : groups->groups) {
+      if (g.specs.empty()) continue;
+      AskCache(graph, has_context, *cache, &g);
+      if (!g.error.empty()) {
+        *error = g.error;
+        return nullptr;
+      }
+      if (!g.cached) return nullptr;
+    }
+  }
   std::vector<std::thread> threads;
   for (auto& g : groups->groups)
     if (!g.specs.empty())

@@ -5,6 +5,8 @@
 #include "compiler/object_cache.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -47,17 +49,21 @@ struct Built {
   std::vector<std::string> notices;
 };
 
-Built Build(const fs::path& file, const std::string& cache, const std::vector<std::string>& law_studies = {}) {
+Built Build(const fs::path& file, const std::string& cache, const vsl::VesselOptions& options) {
   Built b;
   vsl::CompileOptions o = vsl::CompileOptions::WithStdlib(std::string(VSL_SOURCE_DIR) + "/stdlib");
   o.code_cache = cache;
   b.c = std::make_unique<vsl::Compilation>(o, [&b](const vsl::Diagnostic& d) { b.notices.push_back(d.message); });
   REQUIRE(b.c->Load({file.string()}));
-  vsl::VesselOptions options;
-  options.law_studies = law_studies;
   b.v = vsl::CompiledVessel::Build(*b.c, "Box", options);
   REQUIRE(b.v);
   return b;
+}
+
+Built Build(const fs::path& file, const std::string& cache, const std::vector<std::string>& law_studies = {}) {
+  vsl::VesselOptions options;
+  options.law_studies = law_studies;
+  return Build(file, cache, options);
 }
 
 // Every output of every entry point at a few states.
@@ -76,6 +82,18 @@ std::vector<double> Outputs(const vsl::CompiledVessel& v) {
       all.insert(all.end(), jacobian.begin(), jacobian.end());
     }
   return all;
+}
+
+// Outputs and the partials, bit for bit (a column not asked for is NaN, and NaN != NaN).
+std::vector<uint64_t> Bits(const vsl::CompiledVessel& v) {
+  std::vector<double> all = Outputs(v);
+  const auto& f = v.functions();
+  std::vector<double> in(f.inputs.size(), 0.5), partials(6 * v.partial_columns());
+  v.Partials(in.data(), f.param_values.data(), partials.data());
+  all.insert(all.end(), partials.begin(), partials.end());
+  std::vector<uint64_t> bits(all.size());
+  std::memcpy(bits.data(), all.data(), all.size() * sizeof(double));
+  return bits;
 }
 
 int Entries(const fs::path& folder) {
@@ -131,6 +149,57 @@ TEST_CASE("a changed literal in an import compiles again; a changed parameter do
   CHECK_FALSE(c.v->from_cache());
   c.v->Total(in.data(), c.v->functions().param_values.data(), out.data());
   CHECK(out[2] == Approx(-1201.0 - 41.0 + 3.0 * std::sin(1.0)));
+}
+
+// A warm run loads the Jacobian's code without differentiating (its key is the graph before
+// differentiation and the columns asked for): a change of the columns alone, which leaves the
+// total's code as it was, must still compile the Jacobian again.
+TEST_CASE("other Jacobian columns compile again; the same ones are loaded", "[cache]") {
+  Folder sources("sources_columns"), cache("columns");
+  std::ofstream(sources.path / "spring.vsl") << kModule;
+  std::ofstream(sources.path / "box.vsl") << Vessel(41);
+  const fs::path file = sources.path / "box.vsl";
+  vsl::VesselOptions z_only, w_only, every, partials, with_param;
+  z_only.jacobian_inputs = std::vector<std::string>{"z"};
+  w_only.jacobian_inputs = std::vector<std::string>{"w"};
+  partials.jacobian_inputs = std::vector<std::string>{"z"};
+  partials.partial_inputs = {"w"};
+  with_param.jacobian_inputs = std::vector<std::string>{"z"};
+  with_param.jacobian_params = {"spring.k"};
+  int entries = 0, run = 0;
+  for (const vsl::VesselOptions* o : {&z_only, &w_only, &every, &partials, &with_param}) {
+    INFO("options " << run++);
+    const std::vector<uint64_t> uncached = Bits(*Build(file, "", *o).v);
+    Built cold = Build(file, cache.path.string(), *o);
+    CHECK_FALSE(cold.v->from_cache());
+    Built warm = Build(file, cache.path.string(), *o);
+    CHECK(warm.v->from_cache());
+    CHECK(Bits(*cold.v) == uncached);
+    CHECK(Bits(*warm.v) == uncached);
+    // The total's group is shared while the partials are the same (none, or w's); the
+    // Jacobian's group is new each time.
+    const int now = Entries(cache.path);
+    CHECK(now == entries + (o == &z_only || o == &partials ? 2 : 1));
+    entries = now;
+  }
+  // The columns themselves, loaded from the cache: d F_Z / d z = -k - 3 N/m cos(z), and
+  // d F_Z / d k = -z; a column not asked for is NaN.
+  const auto& f = Build(file, cache.path.string(), with_param).v->functions();
+  Built b = Build(file, cache.path.string(), with_param);
+  REQUIRE(b.v->from_cache());
+  std::vector<double> in(f.inputs.size(), 0.0), jacobian(6 * f.jacobian_cols());
+  in[f.FindInput("z")] = 0.25;
+  in[f.FindInput("w")] = 0.5;
+  b.v->Jacobian(in.data(), f.param_values.data(), jacobian.data());
+  const int cols = f.jacobian_cols();
+  CHECK(jacobian[2 * cols + f.FindInput("z")] == Approx(-1200.0 + 3.0 * std::cos(0.25)));
+  CHECK(std::isnan(jacobian[2 * cols + f.FindInput("w")]));
+  CHECK(jacobian[2 * cols + static_cast<int>(f.inputs.size())] == Approx(-0.25));
+  Built p = Build(file, cache.path.string(), partials);
+  REQUIRE(p.v->from_cache());
+  std::vector<double> partial(6);
+  p.v->Partials(in.data(), f.param_values.data(), partial.data());
+  CHECK(partial[2] == Approx(-40.0 * 2 * 0.5));
 }
 
 TEST_CASE("a study's laws are cached apart: the vessel's code is the same with them", "[cache][laws]") {

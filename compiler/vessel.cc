@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "compiler/graph.h"
 #include "compiler/interpreter.h"
@@ -23,14 +24,23 @@ int VesselFunctions::FindParam(const std::string& name) const {
 bool VesselGraph::JacobianIsConstantIn(const VesselFunctions& f, const std::vector<std::string>& input_names,
                                        const std::vector<int>& moving_params) const {
   const int cols = f.jacobian_cols();
+  // A column Differentiate did not make is made in a copy: this graph, and the code compiled
+  // from it, stay as they are.
+  std::unique_ptr<Graph> scratch;
   std::vector<int> roots;
   for (const auto& name : input_names) {
     int slot = f.FindInput(name);
     if (slot < 0) continue;
-    for (int row = 0; row < 6; ++row) roots.push_back(jacobian[row * cols + slot]);
+    if (slot < static_cast<int>(differentiated.size()) && differentiated[slot]) {
+      for (int row = 0; row < 6; ++row) roots.push_back(jacobian[row * cols + slot]);
+      continue;
+    }
+    if (!scratch) scratch = std::make_unique<Graph>(graph);
+    for (int id : scratch->Derivative(total, scratch->Input(slot))) roots.push_back(id);
   }
-  for (int id : graph.Cone(roots)) {
-    const Node& n = graph.node(id);
+  const Graph& g = scratch ? *scratch : graph;
+  for (int id : g.Cone(roots)) {
+    const Node& n = g.node(id);
     if (n.op == Op::kInput || n.op == Op::kExtern) return false;
     if (n.op == Op::kParam && std::find(moving_params.begin(), moving_params.end(), n.index) != moving_params.end())
       return false;
@@ -101,6 +111,15 @@ std::vector<double> ParamValues(const VesselDesc& vessel, const std::map<std::st
 bool BuildVesselFunctions(const Program& prog, const VesselDesc& vessel,
                           const std::vector<std::string>& jacobian_params, VesselFunctions* out,
                           VesselGraph* graph, Diagnostics& diags) {
+  if (!BuildVesselGraph(prog, vessel, jacobian_params, out, graph, diags)) return false;
+  std::vector<int> every_input;
+  for (size_t i = 0; i < out->inputs.size(); ++i) every_input.push_back(static_cast<int>(i));
+  graph->Differentiate(*out, every_input);
+  return true;
+}
+
+bool BuildVesselGraph(const Program& prog, const VesselDesc& vessel, const std::vector<std::string>& jacobian_params,
+                      VesselFunctions* out, VesselGraph* graph, Diagnostics& diags) {
   (void)prog;
   VesselFunctions& vf = *out;
   VesselGraph& vg = *graph;
@@ -175,15 +194,49 @@ bool BuildVesselFunctions(const Program& prog, const VesselDesc& vessel,
     }
     vf.jacobian_params.push_back(slot);
   }
-  // Forward mode, one pass per column; the passes share nodes through hash-consing.
-  std::vector<std::vector<int>> columns;
-  for (size_t i = 0; i < vf.inputs.size(); ++i)
-    columns.push_back(vg.graph.Derivative(vg.total, vg.graph.Input(static_cast<int>(i))));
-  for (int p : vf.jacobian_params) columns.push_back(vg.graph.Derivative(vg.total, vg.graph.Param(p)));
-  vg.jacobian.assign(6 * columns.size(), zero);
-  for (int row = 0; row < 6; ++row)
-    for (size_t c = 0; c < columns.size(); ++c) vg.jacobian[row * columns.size() + c] = columns[c][row];
   return diags.error_count() == errors;
+}
+
+void VesselGraph::Differentiate(const VesselFunctions& f, const std::vector<int>& input_slots) {
+  const size_t cols = static_cast<size_t>(f.jacobian_cols());
+  jacobian.assign(6 * cols, -1);
+  differentiated.assign(cols, false);
+  // Forward mode, one pass per column, in column order; the passes share nodes through
+  // hash-consing. Which columns, and in which order, decides the node ids (and so the code):
+  // DerivativeKeyText must say all of it.
+  auto put = [&](size_t col, const std::vector<int>& d) {
+    for (size_t row = 0; row < 6; ++row) jacobian[row * cols + col] = d[row];
+    differentiated[col] = true;
+  };
+  for (int slot : input_slots) put(static_cast<size_t>(slot), graph.Derivative(total, graph.Input(slot)));
+  for (size_t k = 0; k < f.jacobian_params.size(); ++k)
+    put(f.inputs.size() + k, graph.Derivative(total, graph.Param(f.jacobian_params[k])));
+}
+
+std::string VesselGraph::DerivativeKeyText(const VesselFunctions& f, const std::vector<int>& input_slots) const {
+  std::string out = "vsl derivatives 1";
+  auto put = [&out](const auto& x) { out.append(reinterpret_cast<const char*>(&x), sizeof x); };
+  // The whole graph, not the cones of the total: a derivative's nodes are shared by
+  // hash-consing with whatever the graph already holds, and their ids (so the order of a
+  // commutative operation's operands in the code) depend on it.
+  put(graph.size());
+  for (int id = 0; id < graph.size(); ++id) {
+    const Node& n = graph.node(id);
+    put(n.op), put(n.a), put(n.b), put(n.c), put(n.value), put(n.index), put(n.partial);
+    if (n.op == Op::kExtern || n.op == Op::kExternPartial) {
+      std::vector<int> args = graph.ExternArgs(n);
+      put(args.size());
+      for (int k : args) put(k);
+    }
+  }
+  put(total.size());
+  for (int r : total) put(r);
+  put(f.inputs.size());
+  put(input_slots.size());
+  for (int slot : input_slots) put(slot);
+  put(f.jacobian_params.size());
+  for (int p : f.jacobian_params) put(p);
+  return out;
 }
 
 }  // namespace vsl
