@@ -47,25 +47,35 @@ void ResultTable::Set(const std::string& column, Cell value) {
   rows_.back()[c] = std::move(value);
 }
 
-static std::string CsvCell(const ResultTable::Cell& c) {
-  if (const double* d = std::get_if<double>(&c)) return base::FormatCsvNumber(*d, base::kStudyCsv);
-  if (const bool* b = std::get_if<bool>(&c)) return *b ? "true" : "false";
+static void AppendCsvCell(const ResultTable::Cell& c, std::string* out) {
+  if (const double* d = std::get_if<double>(&c)) return base::AppendCsvNumber(*d, base::kStudyCsv, out);
+  if (const bool* b = std::get_if<bool>(&c)) {
+    *out += *b ? "true" : "false";
+    return;
+  }
   const std::string& s = std::get<std::string>(c);
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
+  if (s.find_first_of(",\"\n") == std::string::npos) {
+    *out += s;
+    return;
+  }
+  *out += '"';
+  for (char ch : s) *out += ch == '"' ? std::string_view("\"\"") : std::string_view(&ch, 1);
+  *out += '"';
 }
 
+// Appended to one string: a stream and a string per cell cost a fifth of the writing.
 std::string ResultTable::Csv() const {
-  std::ostringstream out;
-  for (size_t i = 0; i < columns_.size(); ++i) out << (i ? "," : "") << columns_[i];
-  out << "\n";
+  std::string out;
+  for (size_t i = 0; i < columns_.size(); ++i) (out += i ? "," : "") += columns_[i];
+  out += '\n';
   for (const auto& r : rows_) {
-    for (size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << CsvCell(r[i]);
-    out << "\n";
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (i) out += ',';
+      AppendCsvCell(r[i], &out);
+    }
+    out += '\n';
   }
-  return out.str();
+  return out;
 }
 
 nlohmann::json ResultTable::Json() const {

@@ -1,5 +1,6 @@
 #include "runtime/base/table.h"
 
+#include <charconv>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -152,9 +153,14 @@ void AppendCsvNumber(double v, const CsvFormat& format, std::string* out) {
     return;
   }
   // Formatted in place: a string per cell was a sixth of the cost of writing a long series.
-  if (format.digits == CsvFormat::Digits::kSignificant10)
-    fmt::format_to(std::back_inserter(*out), "{:.10g}", io::PlainZero(v));
-  else
+  // Ten significant digits by std::to_chars, which is printf's %.10g by its definition and
+  // costs a fifth of fmt's "{:.10g}" (1270 instructions a number; the same text for 15
+  // million random, rounded and edge-case values).
+  if (format.digits == CsvFormat::Digits::kSignificant10) {
+    char text[32];
+    auto end = std::to_chars(text, text + sizeof text, io::PlainZero(v), std::chars_format::general, 10).ptr;
+    out->append(text, end);
+  } else
     fmt::format_to(std::back_inserter(*out), "{}", io::PlainZero(v));
 }
 
