@@ -302,17 +302,42 @@ bool SameNode(const Node& x, const Node& y, const std::vector<int>& args) {
 
 }  // namespace
 
+namespace {
+// A table slot of a hash: its top bits after a multiplication (Fibonacci hashing), since the
+// low bits of NodeHash are poorly mixed and a slot by them gave long runs of probes.
+size_t Slot(uint64_t h, size_t size) {
+  const int bits = __builtin_ctzll(size);
+  return static_cast<size_t>((h * 0x9e3779b97f4a7c15ull) >> (64 - bits));
+}
+}  // namespace
+
 int Graph::Intern(const Node& n) {
   const uint64_t h = NodeHash(n, args_);
-  auto [from, to] = index_.equal_range(h);
-  for (auto it = from; it != to; ++it)
-    if (SameNode(nodes_[it->second], n, args_)) {
+  // Kept at most half full, so that a probe ends after a step or two.
+  if (2 * (nodes_.size() + 1) > slots_.size()) {
+    std::vector<int> grown(std::max<size_t>(64, 2 * slots_.size()), -1);
+    const size_t mask = grown.size() - 1;
+    for (int id : slots_)
+      if (id >= 0) {
+        size_t i = Slot(hashes_[id], grown.size());
+        while (grown[i] >= 0) i = (i + 1) & mask;
+        grown[i] = id;
+      }
+    slots_.swap(grown);
+  }
+  const size_t mask = slots_.size() - 1;
+  size_t i = Slot(h, slots_.size());
+  for (; slots_[i] >= 0; i = (i + 1) & mask) {
+    const int id = slots_[i];
+    if (hashes_[id] == h && SameNode(nodes_[id], n, args_)) {
       if (n.args_count > 0) args_.resize(n.args_begin);  // drop the duplicate's operands
-      return it->second;
+      return id;
     }
+  }
   nodes_.push_back(n);
-  int id = static_cast<int>(nodes_.size()) - 1;
-  index_.emplace(h, id);
+  hashes_.push_back(h);
+  const int id = static_cast<int>(nodes_.size()) - 1;
+  slots_[i] = id;
   return id;
 }
 

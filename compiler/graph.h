@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <map>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace vsl {
@@ -107,9 +106,12 @@ class Graph {
   std::vector<int> args_;
   std::vector<TableData> tables_;
   std::vector<ExternInfo> externs_;
-  // The nodes by a hash of their fields (Intern): equal nodes are one node. A hash collision
-  // is resolved by comparing the nodes, so the key holds no copy of them.
-  std::unordered_multimap<uint64_t, int> index_;
+  // The nodes by a hash of their fields (Intern): equal nodes are one node. An open-addressing
+  // table of node ids (-1: empty; a power of two long, linear probing), each node's hash kept
+  // beside it; a hash collision is resolved by comparing the nodes. std::unordered_multimap
+  // took a node allocation per insert and was a fifth of lowering a model's expressions.
+  std::vector<int> slots_;
+  std::vector<uint64_t> hashes_;  // by node id
 };
 
 // Table look-ups shared by the interpreter and the JIT (which calls them by address).
