@@ -246,9 +246,20 @@ std::vector<WindOptima> OptimizeAngles(const StationaryPlan& plan, const LoadedV
   };
   const unsigned n_threads = std::max(1u, std::min<unsigned>(threads > 0 ? threads : std::thread::hardware_concurrency(),
                                                              static_cast<unsigned>(tasks.size())));
+  // The costliest first (longest processing time first), so that the threads end together: a
+  // beat searches further than a run (beyond the sweep's edge, where the grid's best is its
+  // first angle) and a stronger wind takes more trimming; the YD-41's beats took 1.0-6.3 ms of
+  // processor time, its runs 1.6-2.0 ms, and in the order made the last beat ran alone for
+  // 1.7 ms. Each task writes only its own slot: the order changes no result.
+  std::vector<size_t> order(tasks.size());
+  for (size_t t = 0; t < tasks.size(); ++t) order[t] = t;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    if (tasks[a].upwind != tasks[b].upwind) return tasks[a].upwind;
+    return tws[tasks[a].wind] > tws[tasks[b].wind];
+  });
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t t = next++; t < tasks.size() && !(stop && *stop); t = next++) run(t);
+    for (size_t k = next++; k < order.size() && !(stop && *stop); k = next++) run(order[k]);
   };
   // The interpreter keeps its values in the object: one thread only.
   if (v.compiled->interpreted() || n_threads == 1) {
