@@ -919,12 +919,14 @@ std::unique_ptr<ast::File> ParseFile(const SourceFile& file, Diagnostics& diags)
       ++bad;
       continue;
     }
-    if (s == "(" || s == "[" || s == "{") {
+    // One character looked at, not six string comparisons a token.
+    const char c = s.size() == 1 ? s[0] : '\0';
+    if (c == '(' || c == '[' || c == '{') {
       if (++depth > kMaxNesting) {
         diags.Error(TokenRange(file, t), "brackets nested deeper than " + std::to_string(kMaxNesting) + " levels");
         return nullptr;
       }
-    } else if (s == ")" || s == "]" || s == "}") {
+    } else if (c == ')' || c == ']' || c == '}') {
       if (depth > 0) --depth;
     }
   }
