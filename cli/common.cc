@@ -1,8 +1,12 @@
 #include "cli/common.h"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
 #include "compiler/object_cache.h"
 
@@ -62,6 +66,12 @@ KeepUntilExit::~KeepUntilExit() {
     study::LoadedStudy loaded;
   };
   [[maybe_unused]] Kept* kept = new Kept{std::move(*c_), std::move(*loaded_)};
+}
+
+void UseArenaPerThread() {
+  // glibc's own limit on a 64-bit machine, eight arenas a core (mallopt takes no 0 for it).
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  mallopt(M_ARENA_MAX, static_cast<int>(8 * cores));
 }
 
 int EndProcess(int status) {

@@ -51,6 +51,16 @@ class KeepUntilExit {
   study::LoadedStudy* loaded_;
 };
 
+// For a command whose points are solved on worker threads at once (a stationary sweep, the
+// beat and run searches): each new thread gets a malloc arena of its own, as glibc's default
+// is, instead of the one arena every thread of vsl shares (cli/vsl_main.cc). The workers
+// allocate at every solve (SUNDIALS' solver memory, the results' vectors), and on one arena's
+// lock they waited for each other: the YD-41 jib polar took 183 ms instead of 140 ms, with 1900
+// context switches instead of 35. Must be called before the command starts its first thread
+// (glibc fixes the number of arenas when a second thread first allocates); it costs the fresh
+// arenas' page faults (about 1000 for the polar, 10 ms of processor time).
+void UseArenaPerThread();
+
 // Ends the process with `status` once every output is written, flushed and checked (main's
 // last step): stdio's buffers are flushed, and the static destructors and exit handlers of the
 // linked libraries (LLVM's command-line options, ANTLR's grammar) are skipped. Returns (to

@@ -62,6 +62,7 @@ void AddSolveCommand(CLI::App& app, int* status) {
     std::string error;
     // Before anything is computed: a sweep must not end in an unwritable file.
     if (!io::CheckOutputs({a->csv, a->json, a->polar, a->plot, a->expedition, a->pol, a->polar_json, a->crossover}, &error)) return PrintError(error);
+    if (a->threads != 1) UseArenaPerThread();  // before the parser's thread
     std::unique_ptr<Compilation> c = MakeCompilation();
     LoadedStudy loaded;
     KeepUntilExit keep(&c, &loaded);

@@ -61,7 +61,8 @@ __attribute__((constructor(101))) void SetUpHeap() {
   // the system (a run ends in seconds), and the heap grows in steps of 4 MiB. One arena for
   // every thread: glibc gives each new thread (the parser's large stack, the JIT's and the
   // sweeps' workers) an arena of its own, a fresh mapping whose pages all fault in again; the
-  // threads' own caches (tcache) keep most allocations off the shared arena's lock.
+  // threads' own caches (tcache) keep most allocations off the shared arena's lock. A command
+  // whose workers solve at once takes arenas per thread again (UseArenaPerThread).
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, 4 << 20);
