@@ -391,12 +391,18 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
       if (!g.cached) return nullptr;
     }
   }
-  std::vector<std::thread> threads;
+  // The first group on this thread, the others on threads of their own: a new thread's heap
+  // is a fresh malloc arena whose every page faults in (a yacht's cold build touched 40 MB),
+  // while this thread's arena is warm or, on vsl's main thread, in huge pages.
+  std::vector<Group*> todo;
   for (auto& g : groups->groups)
-    if (!g.specs.empty())
-      threads.emplace_back([&graph, &externs, optimized_ir, cache, &g] {
-        CompileGroup(graph, externs, optimized_ir != nullptr, cache, &g);
-      });
+    if (!g.specs.empty()) todo.push_back(&g);
+  std::vector<std::thread> threads;
+  for (size_t i = 1; i < todo.size(); ++i)
+    threads.emplace_back([&graph, &externs, optimized_ir, cache, g = todo[i]] {
+      CompileGroup(graph, externs, optimized_ir != nullptr, cache, g);
+    });
+  if (!todo.empty()) CompileGroup(graph, externs, optimized_ir != nullptr, cache, todo[0]);
   for (auto& t : threads) t.join();
   auto out = std::unique_ptr<Jit>(new Jit());
   for (auto& g : groups->groups) {
