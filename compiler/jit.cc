@@ -4,6 +4,8 @@
 
 #include <map>
 #include <mutex>
+#include <algorithm>
+#include <atomic>
 #include <thread>
 
 #include "llvm/Config/llvm-config.h"
@@ -363,16 +365,18 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
   // "none" (FastISel and the fast register allocator): instruction selection and register
   // allocation of the long basic blocks of a Jacobian dominate the build, and "less" made the
   // YD-41's Jacobian 27 % faster to run for 4.8x its code generation (2.54 G instructions
-  // against 0.53 G, callgrind). The two groups compile on threads of their own; with the
-  // passes chosen by use (RunPasses) the YD-41's two take about the same time (0.97 G and
-  // 0.94 G instructions). Unoptimised, every function skips the passes and takes "none".
+  // against 0.53 G, callgrind). Unoptimised, every function skips the passes and takes "none".
+  // Three groups, by use (the code run once per solved point apart from the Jacobian's, both
+  // at "none"), so that two cores share the build evenly: the YD-41's inner-loop group and its
+  // Jacobian take about the same time, and the per-point group goes to whichever is done first.
   auto groups = std::make_unique<Groups>();
-  groups->groups.resize(2);
+  groups->groups.resize(3);
   groups->groups[0].level = optimize ? llvm::CodeGenOpt::Less : llvm::CodeGenOpt::None;
   groups->groups[1].level = llvm::CodeGenOpt::None;
+  groups->groups[2].level = llvm::CodeGenOpt::None;
   for (size_t i = 0; i < functions.size(); ++i) {
     const FunctionUse use = uses.empty() ? FunctionUse::kInnerLoop : uses[i];
-    Group& g = groups->groups[use == FunctionUse::kInnerLoop ? 0 : 1];
+    Group& g = groups->groups[use == FunctionUse::kInnerLoop ? 0 : use == FunctionUse::kPerPoint ? 1 : 2];
     g.specs.push_back(functions[i]);
     if (optimize && use != FunctionUse::kPerPoint) g.passes.push_back(functions[i].name);
   }
@@ -391,18 +395,22 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
       if (!g.cached) return nullptr;
     }
   }
-  // The first group on this thread, the others on threads of their own: a new thread's heap
-  // is a fresh malloc arena whose every page faults in (a yacht's cold build touched 40 MB),
-  // while this thread's arena is warm or, on vsl's main thread, in huge pages.
+  // The groups taken in turn, the longest builds first (the Jacobian, the inner loop, the
+  // per-point code), by this thread and as many more as there are other cores. This thread
+  // takes part: a new thread's heap is a fresh malloc arena whose every page faults in (a
+  // yacht's cold build touched 40 MB), while this thread's is warm or, on vsl's main thread,
+  // in huge pages.
   std::vector<Group*> todo;
-  for (auto& g : groups->groups)
-    if (!g.specs.empty()) todo.push_back(&g);
+  for (int i : {2, 0, 1})
+    if (!groups->groups[i].specs.empty()) todo.push_back(&groups->groups[i]);
+  std::atomic<size_t> next{0};
+  auto work = [&graph, &externs, optimized_ir, cache, &todo, &next] {
+    for (size_t i; (i = next++) < todo.size();) CompileGroup(graph, externs, optimized_ir != nullptr, cache, todo[i]);
+  };
+  const size_t workers = std::min<size_t>(todo.size(), std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> threads;
-  for (size_t i = 1; i < todo.size(); ++i)
-    threads.emplace_back([&graph, &externs, optimized_ir, cache, g = todo[i]] {
-      CompileGroup(graph, externs, optimized_ir != nullptr, cache, g);
-    });
-  if (!todo.empty()) CompileGroup(graph, externs, optimized_ir != nullptr, cache, todo[0]);
+  for (size_t i = 1; i < workers; ++i) threads.emplace_back(work);
+  work();
   for (auto& t : threads) t.join();
   auto out = std::unique_ptr<Jit>(new Jit());
   for (auto& g : groups->groups) {

@@ -112,7 +112,7 @@ TEST_CASE("the second build of a vessel is loaded from the cache and computes th
   const std::vector<double> uncached = Outputs(*Build(sources.path / "box.vsl", "").v);
   Built cold = Build(sources.path / "box.vsl", cache.path.string());
   CHECK_FALSE(cold.v->from_cache());
-  CHECK(Entries(cache.path) == 2);  // the hot and the cold group of entry points
+  CHECK(Entries(cache.path) == 3);  // the inner-loop, the per-point and the Jacobian's group
   Built warm = Build(sources.path / "box.vsl", cache.path.string());
   CHECK(warm.v->from_cache());
   CHECK(warm.notices.empty());
@@ -176,10 +176,10 @@ TEST_CASE("other Jacobian columns compile again; the same ones are loaded", "[ca
     CHECK(warm.v->from_cache());
     CHECK(Bits(*cold.v) == uncached);
     CHECK(Bits(*warm.v) == uncached);
-    // The total's group is shared while the partials are the same (none, or w's); the
-    // Jacobian's group is new each time.
+    // The per-point group is always shared, the total's while the partials are the same
+    // (none, or w's); the Jacobian's group is new each time.
     const int now = Entries(cache.path);
-    CHECK(now == entries + (o == &z_only || o == &partials ? 2 : 1));
+    CHECK(now == entries + (o == &z_only ? 3 : o == &partials ? 2 : 1));
     entries = now;
   }
   // The columns themselves, loaded from the cache: d F_Z / d z = -k - 3 N/m cos(z), and
@@ -208,11 +208,11 @@ TEST_CASE("a study's laws are cached apart: the vessel's code is the same with t
   const std::string study = "study s on Box { mode = instationary; law spring.k = 1000 N/m + 10 N/m^2 * z; }\n";
   std::ofstream(sources.path / "box.vsl") << Vessel(41) + study;
   Build(sources.path / "box.vsl", cache.path.string());
-  CHECK(Entries(cache.path) == 2);
-  // The laws' module is the one new entry: the vessel's two are found, as without laws.
+  CHECK(Entries(cache.path) == 3);
+  // The laws' module is the one new entry: the vessel's three are found, as without laws.
   Built cold = Build(sources.path / "box.vsl", cache.path.string(), {"s"});
   CHECK_FALSE(cold.v->from_cache());
-  CHECK(Entries(cache.path) == 3);
+  CHECK(Entries(cache.path) == 4);
   Built warm = Build(sources.path / "box.vsl", cache.path.string(), {"s"});
   CHECK(warm.v->from_cache());
   std::vector<double> in(warm.v->functions().inputs.size() + 1, 0.0);
@@ -226,7 +226,7 @@ TEST_CASE("a study's laws are cached apart: the vessel's code is the same with t
   std::ofstream(sources.path / "box.vsl") << Vessel(41) + edited;
   Built changed = Build(sources.path / "box.vsl", cache.path.string(), {"s"});
   CHECK_FALSE(changed.v->from_cache());
-  CHECK(Entries(cache.path) == 4);
+  CHECK(Entries(cache.path) == 5);
   changed.v->Law(0, in.data(), &k);
   CHECK(k == 1006.0);
 }
@@ -305,7 +305,7 @@ TEST_CASE("builds racing to fill one entry all succeed", "[cache]") {
     CHECK(built[i] == 1);
     CHECK(results[i] == results[0]);
   }
-  CHECK(Entries(cache.path) == 2);
+  CHECK(Entries(cache.path) == 3);
   int temporaries = 0;
   for (const auto& e : fs::directory_iterator(cache.path)) temporaries += e.path().extension() == ".tmp";
   CHECK(temporaries == 0);
