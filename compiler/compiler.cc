@@ -8,6 +8,7 @@
 #include <limits>
 #include <regex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "compiler/interpreter.h"
@@ -255,11 +256,17 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
   // The laws, if any, compile beside the vessel: their module is small, and the vessel's two
   // groups seldom take the same time, so that a thread is usually free for it.
   std::thread laws;
-  if (!cv->laws_.empty())
-    laws = std::thread([&cv, &law_error, &cache, &options] {
-      cv->law_jit_ = Jit::Compile(*cv->law_graph_, cv->LawSpecs(), cv->law_externs_, &law_error, nullptr, {}, cache.get(),
-                                  options.optimize);
-    });
+  auto compile_laws = [&cv, &law_error, &cache, &options] {
+    cv->law_jit_ = Jit::Compile(*cv->law_graph_, cv->LawSpecs(), cv->law_externs_, &law_error, nullptr, {}, cache.get(),
+                                options.optimize);
+  };
+  if (!cv->laws_.empty()) {
+    try {
+      laws = std::thread(compile_laws);
+    } catch (const std::system_error&) {
+      compile_laws();  // no thread to be had: here, before the vessel
+    }
+  }
   const std::vector<FunctionUse> uses = {FunctionUse::kInnerLoop, FunctionUse::kPerPoint, FunctionUse::kPerPoint,
                                          FunctionUse::kPerIteration, FunctionUse::kInnerLoop};
   // First from the cache alone, keyed without the Jacobian's columns; only if some code is not

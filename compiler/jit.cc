@@ -6,6 +6,7 @@
 #include <mutex>
 #include <algorithm>
 #include <atomic>
+#include <system_error>
 #include <thread>
 
 #include "llvm/Config/llvm-config.h"
@@ -409,7 +410,13 @@ std::unique_ptr<Jit> Jit::Compile(const Graph& graph, const std::vector<Function
   };
   const size_t workers = std::min<size_t>(todo.size(), std::max(1u, std::thread::hardware_concurrency()));
   std::vector<std::thread> threads;
-  for (size_t i = 1; i < workers; ++i) threads.emplace_back(work);
+  for (size_t i = 1; i < workers; ++i) {
+    try {
+      threads.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // no thread to be had: this one takes the rest
+    }
+  }
   work();
   for (auto& t : threads) t.join();
   auto out = std::unique_ptr<Jit>(new Jit());

@@ -55,6 +55,7 @@ std::string ObjectCodeCache::Key(std::initializer_list<std::string_view> parts) 
 }
 
 void ObjectCodeCache::Tell(const std::string& notice) const {
+  std::lock_guard<std::mutex> lock(notice_mutex_);
   if (notice_) notice_(notice);
 }
 

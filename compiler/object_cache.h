@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -61,6 +62,7 @@ class ObjectCodeCache {
   void Tell(const std::string& notice) const;
   std::string folder_;
   Notice notice_;
+  mutable std::mutex notice_mutex_;  // the groups of a build store and tell from their own threads
   std::string salt_;
   std::uintmax_t cap_bytes_;
 };
