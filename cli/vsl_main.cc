@@ -38,7 +38,10 @@ void PrepareHeapPages() {
   const size_t top_size = mallinfo2().keepcost;
   if (top_size == 0) return;
   char* const top = static_cast<char*>(sbrk(0)) - top_size;
-  char* const aligned = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(top) + kHuge - 1) & ~(kHuge - 1));
+  char* aligned = reinterpret_cast<char*>((reinterpret_cast<uintptr_t>(top) + kHuge - 1) & ~(kHuge - 1));
+  // Too close to the boundary for a block before it: the headers of the blocks below would be
+  // written into the region's first page, which would then keep small pages.
+  if (aligned - top <= 64) aligned += kHuge;
   // A block that ends where the 2 MiB region begins, never freed (a chunk is its request plus
   // 16 bytes of header, here 16-byte aligned), then one that grows the heap past the region.
   // volatile: the compiler may drop a malloc whose block is not used, and a malloc-free pair.
