@@ -253,8 +253,9 @@ std::unique_ptr<CompiledVessel> CompiledVessel::Build(Compilation& c, const std:
     cache = std::make_unique<ObjectCodeCache>(c.options().code_cache, [&diags](const std::string& notice) {
       diags.Warning(SourceRange{}, notice);
     });
-  // The laws, if any, compile beside the vessel: their module is small, and the vessel's two
-  // groups seldom take the same time, so that a thread is usually free for it.
+  // The laws, if any, compile beside the vessel on a thread of their own: their module is
+  // small beside the vessel's three groups, which the calling thread and one thread for each
+  // other core share.
   std::thread laws;
   auto compile_laws = [&cv, &law_error, &cache, &options] {
     cv->law_jit_ = Jit::Compile(*cv->law_graph_, cv->LawSpecs(), cv->law_externs_, &law_error, nullptr, {}, cache.get(),
